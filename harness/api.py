@@ -1,0 +1,79 @@
+"""The public Policy API (SPEC §4): Observation, Plan, Policy, RouteInfo."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Protocol, runtime_checkable
+
+import numpy as np
+
+PLAN_DT_S = 0.5  # [s] waypoint spacing in time (TransFuser)
+DEFAULT_HORIZON = 8  # T waypoints
+PLAN_MODES = ("instant", "thinking")
+
+
+class PlanError(ValueError):
+    """A planner returned something that is not a valid Plan."""
+
+
+@dataclass(frozen=True)
+class RouteInfo:
+    """What a policy is told once per episode."""
+
+    route_id: str
+    suite: str
+    points: np.ndarray  # float32 [M, 2] route centreline at 1 m, world frame [m]
+    commands: np.ndarray  # int8 [M] command per point (0 follow, 1 left, 2 right, 3 straight)
+    length_m: float  # [m]
+    seed: int
+
+
+@dataclass(frozen=True)
+class Observation:
+    """What a policy sees every planning tick (ego frame: x forward, y left, metres)."""
+
+    bev: np.ndarray  # uint8 [C, H, W] (see harness.bev.CHANNELS)
+    channels: tuple[str, ...]  # [C] channel names
+    speed: float  # [m/s]
+    target_point: np.ndarray  # float32 [2] ego frame [m]
+    command: int  # 0 lane-follow, 1 left, 2 right, 3 straight
+    route_ahead: np.ndarray  # float32 [M, 2] route centreline ahead at 1 m, ego frame [m]
+    t: float  # [s] since the episode started
+
+
+@dataclass(frozen=True)
+class Plan:
+    """Future ego poses at 0.5·k s, k = 1..T, in the ego frame at planning time."""
+
+    waypoints: np.ndarray  # float32 [T, 2] (x, y) [m] or [T, 3] (x, y, heading [rad])
+    mode: str = "instant"  # "instant" | "thinking"
+    think_score: float | None = None  # auto-think switch output d_t in [0, 1]
+    initial_waypoints: np.ndarray | None = None  # float32 [T, 2|3] w before refinement (for videos)
+
+    def __post_init__(self) -> None:
+        w = np.asarray(self.waypoints)
+        if w.ndim != 2 or w.shape[0] < 1 or w.shape[1] not in (2, 3):
+            raise PlanError(f"plan waypoints must have shape [T, 2] or [T, 3], got {w.shape}")
+        if not np.isfinite(w).all():
+            raise PlanError("plan waypoints contain NaN or inf")
+        if self.mode not in PLAN_MODES:
+            raise PlanError(f"plan mode must be one of {PLAN_MODES}, got {self.mode!r}")
+        if self.think_score is not None and not math.isfinite(self.think_score):
+            raise PlanError(f"think_score must be finite, got {self.think_score!r}")
+        object.__setattr__(self, "waypoints", w.astype(np.float32, copy=False))
+
+
+@runtime_checkable
+class Policy(Protocol):
+    """A driving policy: told the route once, then asked for a plan every planning tick."""
+
+    def reset(self, route: RouteInfo) -> None: ...
+
+    def plan(self, obs: Observation) -> Plan: ...
+
+
+class PrivilegedPolicy(Protocol):
+    """Marker: a policy with ``privileged = True`` lets SUMO drive the ego (the autopilot)."""
+
+    privileged: bool

@@ -1,0 +1,109 @@
+"""futurex-sumo command line: parse, call, print (SPEC §2)."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+EXIT_BAD_INPUT = 2
+
+
+def _seeds(text: str) -> list[int]:
+    try:
+        return [int(s) for s in text.split(",") if s.strip()]
+    except ValueError as exc:
+        raise argparse.ArgumentTypeError(f"--seeds must be comma-separated integers, got {text!r}") from exc
+
+
+def _kv(text: str) -> tuple[str, Any]:
+    key, sep, value = text.partition("=")
+    if not sep or not key:
+        raise argparse.ArgumentTypeError(f"--policy-arg must be key=value, got {text!r}")
+    import yaml
+
+    return key, yaml.safe_load(value)
+
+
+def _default_workers() -> int:
+    import os
+
+    return max(os.cpu_count() or 1, 1)
+
+
+def build_parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="futurex-sumo", description="Closed-loop driving evaluation on SUMO.")
+    sub = p.add_subparsers(dest="command", required=True)
+
+    r = sub.add_parser("run", help="run a route suite with a policy and write CSV driving-score reports")
+    r.add_argument("--routes", required=True, help="suite YAML path, or a bundled suite name (town05_like)")
+    r.add_argument("--policy", default="futurex",
+                   help="built-in (futurex, ltf, autopilot, constant-velocity) or package.module:Class / file.py:Class")
+    r.add_argument("--policy-arg", action="append", type=_kv, default=[], metavar="KEY=VALUE",
+                   help="keyword argument for the policy constructor (repeatable)")
+    r.add_argument("--mode", default="auto", choices=["instant", "thinking", "auto"])
+    r.add_argument("--seeds", type=_seeds, default=[0], help="comma-separated seeds (default 0)")
+    r.add_argument("--route-ids", default="", help="comma-separated subset of route ids")
+    r.add_argument("--workers", type=int, default=None, help="worker processes (default: cores; 0 = in-process)")
+    r.add_argument("--out", type=Path, default=None, help="output dir (default results/<suite>-<policy>-<mode>-<time>)")
+    r.add_argument("--resume", action="store_true", help="skip route runs already in OUT/routes.csv")
+    r.add_argument("--scoring", default="longest6", choices=["longest6", "leaderboard-1.0"])
+    r.add_argument("--video", action="store_true", help="write a BEV GIF per route")
+    r.add_argument("--quiet", action="store_true", help="no progress bar")
+
+    b = sub.add_parser("bev", help="write a BEV PNG of a route at a given time, for a person to look at")
+    b.add_argument("--routes", required=True)
+    b.add_argument("--route-id", required=True)
+    b.add_argument("--time", type=float, default=10.0, help="[s] sim time after the ego's start (autopilot drives)")
+    b.add_argument("--seed", type=int, default=0)
+    b.add_argument("--out", type=Path, default=Path("bev.png"))
+
+    n = sub.add_parser("build-networks", help="build networks/*.net.xml and *.poly.xml from networks/src")
+    n.add_argument("--towns", default="", help="comma-separated towns (default all)")
+    n.add_argument("--src", type=Path, default=None)
+    n.add_argument("--out", type=Path, default=None)
+
+    bench = sub.add_parser("bench", help="benchmark the harness tick cost")
+    bench.add_argument("--routes", default="", help="suite (default: a generated grid)")
+    bench.add_argument("--ticks", type=int, default=2000)
+    bench.add_argument("--vehicles", type=int, default=100)
+    bench.add_argument("--pedestrians", type=int, default=60)
+    bench.add_argument("--out", type=Path, default=None, help="CSV file for the numbers")
+    return p
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
+    from harness.suite import SuiteError
+
+    try:
+        if args.command == "run":
+            from harness.run_command import run_command
+
+            return run_command(args)
+        if args.command == "bev":
+            from harness.bev_command import bev_command
+
+            return bev_command(args)
+        if args.command == "build-networks":
+            from harness.netbuild import build_networks
+            from harness.suite import BUNDLED_SUITES_DIR
+
+            towns = [t for t in args.towns.split(",") if t] or None
+            out = build_networks(args.src or BUNDLED_SUITES_DIR / "src", args.out or BUNDLED_SUITES_DIR, towns)
+            for path in out:
+                print(path)
+            return 0
+        if args.command == "bench":
+            from harness.bench import bench_command
+
+            return bench_command(args)
+    except SuiteError as exc:
+        print(f"futurex-sumo: error: {exc}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    except FileNotFoundError as exc:
+        print(f"futurex-sumo: error: {exc}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    return EXIT_BAD_INPUT

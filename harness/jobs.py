@@ -1,0 +1,160 @@
+"""One route run (route × seed × policy × mode) executed in the current process.
+
+The local pool, the Ray backend and data collection all call :func:`execute_job`.
+"""
+
+from __future__ import annotations
+
+import functools
+import hashlib
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from harness.bev import BevRenderer, BevSpec
+from harness.criteria import Criteria
+from harness.episode import EpisodeConfig, EpisodeLog, route_info, run_episode
+from harness.records import InfractionEvent
+from harness.report import RouteRow
+from harness.route import Route
+from harness.scoring import PROFILES, RouteScore, score_route
+from harness.static_map import StaticMap
+from harness.suite import Suite, load_suite
+from harness.sumo.netmap import load_static_map
+from harness.sumo.routing import resolve_route
+
+
+@dataclass(frozen=True)
+class RouteJob:
+    suite_path: str  # resolved suite YAML
+    route_id: str
+    seed: int
+    policy: str  # built-in name or plug-in spec
+    mode: str  # "instant" | "thinking" | "auto" (passed to policies that take it)
+    scoring: str  # "longest6" | "leaderboard-1.0"
+    policy_kwargs: tuple[tuple[str, Any], ...] = ()
+    record_frames: bool = False
+    keep_snapshots: bool = False
+
+    @property
+    def key(self) -> tuple[str, int, str, str]:
+        return (self.route_id, self.seed, self.policy, self.mode)
+
+
+@dataclass
+class JobResult:
+    row: RouteRow
+    events: list[InfractionEvent]
+    penalties: list[float]
+    log: EpisodeLog | None = None  # only kept when asked (frames / snapshots)
+    points: np.ndarray | None = field(default=None, repr=False)  # float [M, 2] route, for plots
+
+
+def harness_version() -> str:
+    from harness import __version__
+
+    return __version__
+
+
+def config_hash(job: RouteJob) -> str:
+    text = Path(job.suite_path).read_bytes()
+    h = hashlib.sha256(text)
+    h.update(repr((job.route_id, job.policy, job.mode, job.scoring, job.policy_kwargs, harness_version())).encode())
+    return h.hexdigest()[:12]
+
+
+@functools.lru_cache(maxsize=4)
+def _suite(path: str) -> Suite:
+    return load_suite(path)
+
+
+@functools.lru_cache(maxsize=64)
+def _route(path: str, route_id: str) -> Route:
+    suite = _suite(path)
+    spec = next(r for r in suite.routes if r.id == route_id)
+    return resolve_route(suite, spec)
+
+
+@functools.lru_cache(maxsize=4)
+def _map_and_renderer(net: str, poly: str | None) -> tuple[StaticMap, BevRenderer]:
+    smap = load_static_map(Path(net), Path(poly) if poly else None)
+    return smap, BevRenderer(smap, BevSpec())
+
+
+def _policy(job: RouteJob) -> Any:
+    from policies import make_policy
+
+    kwargs = dict(job.policy_kwargs)
+    if job.mode and _accepts_mode(job.policy):
+        kwargs.setdefault("mode", job.mode)
+    return make_policy(job.policy, kwargs)
+
+
+def _accepts_mode(policy: str) -> bool:
+    return policy in ("futurex",)
+
+
+def event_penalty(kind: str, scoring: str) -> float:
+    """The IS factor one event of ``kind`` costs under a scoring profile (1.0 if none)."""
+    return float(PROFILES[scoring].penalties().get(kind, 1.0))
+
+
+def execute_job(job: RouteJob, world_factory: Any = None) -> JobResult:
+    """Run one route run to its row. Never raises for route-level failures."""
+    from harness.sumo.world import World, WorldConfig
+
+    suite = _suite(job.suite_path)
+    spec = next(r for r in suite.routes if r.id == job.route_id)
+    route = _route(job.suite_path, job.route_id)
+    smap, renderer = _map_and_renderer(str(suite.network), str(suite.poly) if suite.poly else None)
+    cfg = EpisodeConfig(suite.step_length, suite.plan_every, job.keep_snapshots, job.record_frames)
+    info = route_info(route, suite.name, job.seed)
+    criteria = Criteria(route, smap)
+    sumo_version = ""
+    try:
+        policy = _policy(job)
+    except Exception as exc:  # noqa: BLE001 - a policy that cannot be built fails its rows
+        log = EpisodeLog(route=route, seed=job.seed, status=f"Failed - planner could not be built: {exc}")
+    else:
+        factory = world_factory or World
+        world = factory(WorldConfig(suite.network, suite.poly, suite.step_length, job.seed,
+                                    spec.traffic.vehicles, spec.traffic.pedestrians), route=route, scenarios=spec.scenarios)
+        try:
+            sumo_version = world.sumo_version()
+            log = run_episode(world, policy, route, criteria, renderer, cfg, info)
+        finally:
+            world.close()
+            close = getattr(policy, "close", None)
+            if callable(close):
+                close()
+    score = score_route(log.events, log.route_completion, log.outside_m, log.metres_completed, route.length_m,
+                        PROFILES[job.scoring])
+    row = make_row(job, suite, route, log, score, sumo_version)
+    penalties = [event_penalty(e.kind, job.scoring) for e in log.events]
+    keep = job.record_frames or job.keep_snapshots
+    return JobResult(row, list(log.events), penalties, log if keep else None, route.points)
+
+
+def make_row(job: RouteJob, suite: Suite, route: Route, log: EpisodeLog, score: RouteScore, sumo_version: str) -> RouteRow:
+    c = score.counts
+    thinking = [m == "thinking" for m in log.plan_modes]
+    ms = np.asarray(log.planner_ms, dtype=np.float64)
+    return RouteRow(
+        suite=suite.name, route_id=route.id, seed=job.seed, policy=job.policy, mode=job.mode, scoring=job.scoring,
+        status=log.status, termination=log.termination,
+        DS=score.ds, RC=score.rc, IS=score.is_, route_length_m=route.length_m, km_driven=score.km_driven,
+        collisions_pedestrian=c["collisions_pedestrian"], collisions_vehicle=c["collisions_vehicle"],
+        collisions_layout=c["collisions_layout"], red_light=c["red_light"], stop_infraction=c["stop_infraction"],
+        outside_route_lanes_m=score.outside_route_lanes_m, route_dev=c["route_dev"],
+        route_timeout=c["route_timeout"], vehicle_blocked=c["vehicle_blocked"],
+        think_ratio=float(np.mean(thinking)) if thinking else math.nan,
+        planner_ms_mean=float(ms.mean()) if len(ms) else math.nan,
+        planner_ms_p95=float(np.percentile(ms, 95)) if len(ms) else math.nan,
+        ticks=log.ticks, sim_time_s=log.sim_time_s, wall_time_s=log.wall_time_s,
+        realtime_factor=log.sim_time_s / log.wall_time_s if log.wall_time_s > 0 else math.nan,
+        harness_version=harness_version(), sumo_version=sumo_version, config_hash=config_hash(job),
+        route_index=route.index,
+    )

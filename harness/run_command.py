@@ -1,0 +1,131 @@
+"""`futurex-sumo run`: validate the input, build the route runs, run them, write reports."""
+
+from __future__ import annotations
+
+import argparse
+import math
+import sys
+from dataclasses import dataclass
+from pathlib import Path
+
+from harness.jobs import JobResult, RouteJob
+from harness.report import (
+    group_infractions,
+    read_infractions,
+    read_route_rows,
+    write_routes_xml,
+    write_simulation_results,
+    write_summary,
+)
+from harness.runner import now_stamp, pending_jobs, run_jobs, write_result
+from harness.suite import Suite, SuiteError, load_suite
+from harness.sumo.routing import resolve_route
+
+
+@dataclass(frozen=True)
+class RunRequest:
+    routes: str  # suite path or bundled name
+    policy: str = "futurex"
+    mode: str = "auto"
+    seeds: tuple[int, ...] = (0,)
+    route_ids: tuple[str, ...] = ()
+    workers: int = 1
+    out: Path | None = None
+    resume: bool = False
+    scoring: str = "longest6"
+    video: bool = False
+    policy_kwargs: tuple[tuple[str, object], ...] = ()
+    quiet: bool = False
+
+
+def _select(suite: Suite, ids: tuple[str, ...]) -> list[str]:
+    known = [r.id for r in suite.routes]
+    for rid in ids:
+        if rid not in known:
+            raise SuiteError(suite.path, f"unknown route id; the suite has {known}", rid, "--route-ids", rid)
+    return list(ids) if ids else known
+
+
+def run_suite(req: RunRequest) -> Path:
+    """Run every (route, seed) of the request; returns the output directory."""
+    suite = load_suite(req.routes)
+    ids = _select(suite, req.route_ids)
+    routes = {spec.id: resolve_route(suite, spec) for spec in suite.routes if spec.id in ids}  # fail early
+    from policies import make_policy
+
+    probe = make_policy(req.policy, dict(req.policy_kwargs) | ({"mode": req.mode} if req.policy == "futurex" else {}))
+    close = getattr(probe, "close", None)
+    if callable(close):
+        close()
+    out = req.out or Path("results") / f"{suite.name}-{req.policy.replace('/', '_').replace(':', '_')}-{req.mode}-{now_stamp()}"
+    out.mkdir(parents=True, exist_ok=True)
+    write_routes_xml(out / "routes.xml", suite.name,
+                     [(routes[i].index, [(float(x), float(y)) for x, y in routes[i].points[::50]]) for i in ids])
+    jobs = [RouteJob(str(suite.path), rid, seed, req.policy, req.mode, req.scoring, req.policy_kwargs, req.video)
+            for seed in req.seeds for rid in ids]
+    todo = pending_jobs(jobs, out, req.resume)
+    meta = {j.key: (suite.name, routes[j.route_id].length_m, routes[j.route_id].index) for j in jobs}
+    bar = _progress(len(jobs), len(jobs) - len(todo), req.quiet)
+    ds: list[float] = []
+    sim_wall = [0.0, 0.0]
+
+    def on_result(job: RouteJob, res: JobResult) -> None:
+        write_result(out, res)
+        if req.video and res.log is not None:
+            from harness.video import write_route_gif
+
+            write_route_gif(out / "videos" / f"{job.route_id}_seed{job.seed}.gif", res.log)
+        ds.append(res.row.DS)
+        sim_wall[0] += res.row.sim_time_s
+        sim_wall[1] += res.row.wall_time_s
+        if bar is not None:
+            bar.set_postfix(DS=f"{sum(ds) / len(ds):.1f}", sim_wall=f"{sim_wall[0] / max(sim_wall[1], 1e-9):.1f}x")
+            bar.update(1)
+
+    run_jobs(todo, req.workers, on_result, meta)
+    if bar is not None:
+        bar.close()
+    rows = read_route_rows(out / "routes.csv")
+    write_summary(out / "summary.csv", rows)
+    infractions = group_infractions(read_infractions(out / "infractions.csv")) if (out / "infractions.csv").is_file() else {}
+    write_simulation_results(out / "simulation_results.json", rows, infractions, suite.name, len(jobs))
+    return out
+
+
+def _progress(total: int, done: int, quiet: bool):  # type: ignore[no-untyped-def]
+    if quiet:
+        return None
+    from tqdm import tqdm
+
+    return tqdm(total=total, initial=done, desc="routes", unit="route", file=sys.stderr, dynamic_ncols=True)
+
+
+def run_command(args: argparse.Namespace) -> int:
+    from harness.cli import _default_workers
+
+    req = RunRequest(
+        routes=args.routes, policy=args.policy, mode=args.mode, seeds=tuple(args.seeds),
+        route_ids=tuple(r for r in args.route_ids.split(",") if r), workers=_default_workers() if args.workers is None else args.workers,
+        out=args.out, resume=args.resume, scoring=args.scoring, video=args.video,
+        policy_kwargs=tuple(args.policy_arg), quiet=args.quiet,
+    )
+    from policies import PolicyLoadError
+
+    try:
+        out = run_suite(req)
+    except PolicyLoadError as exc:
+        print(f"futurex-sumo: error: {exc}", file=sys.stderr)
+        return 2
+    _print_summary(out)
+    return 0
+
+
+def _print_summary(out: Path) -> None:
+    rows = read_route_rows(out / "routes.csv")
+    print(f"{'route':<22} {'seed':>4} {'status':<28} {'DS':>6} {'RC':>6} {'IS':>5}")
+    for r in rows:
+        print(f"{r.route_id:<22} {r.seed:>4} {r.status[:28]:<28} {r.DS:6.1f} {r.RC:6.1f} {r.IS:5.2f}")
+    if rows:
+        mean = sum(r.DS for r in rows) / len(rows)
+        print(f"mean DS {mean:.1f} over {len(rows)} route runs" + ("" if math.isfinite(mean) else ""))
+    print(f"reports: {out}/routes.csv summary.csv infractions.csv simulation_results.json")

@@ -1,0 +1,198 @@
+"""Route-suite YAML (SPEC §3) -> frozen, validated dataclasses.
+
+Every bad input raises :class:`SuiteError` naming the file, the route id, the field and
+the value. Network-dependent checks (edges exist, path connected, waypoints routable)
+happen in ``harness.sumo.routing`` when routes are resolved against the network.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, fields
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+SCENARIO_TYPES = (
+    "lead_brake",
+    "ped_crossing",
+    "parked_obstacle",
+    "red_light_runner",
+    "junction_crossing",
+    "cut_in",
+    "control_loss",
+)
+
+BUNDLED_SUITES_DIR = Path(__file__).resolve().parent.parent / "networks"
+
+
+class SuiteError(ValueError):
+    """A suite file is malformed or does not match its network."""
+
+    def __init__(self, file: str | Path, message: str, route_id: str = "", field: str = "", value: Any = None):
+        parts = [str(file)]
+        if route_id:
+            parts.append(f"route {route_id!r}")
+        if field:
+            parts.append(f"field {field!r}")
+        where = ", ".join(parts)
+        tail = f" (value: {value!r})" if value is not None else ""
+        super().__init__(f"{where}: {message}{tail}")
+        self.file, self.route_id, self.field, self.value = str(file), route_id, field, value
+
+
+@dataclass(frozen=True)
+class TrafficSpec:
+    vehicles: int = 0  # background vehicles kept alive
+    pedestrians: int = 0  # background pedestrians kept alive
+
+
+@dataclass(frozen=True)
+class ScenarioSpec:
+    type: str  # one of SCENARIO_TYPES
+    at: float  # [m] trigger distance along the route
+
+
+@dataclass(frozen=True)
+class RouteSpec:
+    id: str
+    index: int  # position in the suite
+    edges: tuple[str, ...]  # SUMO edge path, or () when waypoints are given
+    waypoints: tuple[tuple[float, float], ...]  # [m] world frame, or ()
+    traffic: TrafficSpec
+    scenarios: tuple[ScenarioSpec, ...]
+
+
+@dataclass(frozen=True)
+class Suite:
+    name: str
+    path: Path  # the YAML file
+    network: Path  # resolved .net.xml
+    poly: Path | None  # resolved .poly.xml beside the network, if present
+    step_length: float  # [s]
+    plan_every: int  # planner period [ticks]
+    traffic: TrafficSpec
+    routes: tuple[RouteSpec, ...]
+
+
+_SUITE_KEYS = {"name", "network", "step_length", "plan_every", "traffic", "routes"}
+_ROUTE_KEYS = {"id", "edges", "waypoints", "traffic", "scenarios"}
+_TRAFFIC_KEYS = {f.name for f in fields(TrafficSpec)}
+_SCENARIO_KEYS = {"type", "at"}
+
+
+def resolve_suite_path(name_or_path: str | Path) -> Path:
+    """A path, or the bare name of a bundled suite (``town05_like`` / ``town05_like.yaml``)."""
+    p = Path(name_or_path)
+    if p.is_file():
+        return p.resolve()
+    stem = p.name if p.suffix in (".yaml", ".yml") else p.name + ".yaml"
+    bundled = BUNDLED_SUITES_DIR / stem
+    if len(p.parts) <= 1 and bundled.is_file():
+        return bundled
+    raise SuiteError(p, "suite file not found (neither a path nor a bundled suite in networks/)")
+
+
+def _reject_unknown(file: Path, got: dict[str, Any], allowed: set[str], route_id: str = "", where: str = "") -> None:
+    for key in got:
+        if key not in allowed:
+            raise SuiteError(file, f"unknown key in {where or 'suite'}; allowed: {sorted(allowed)}", route_id, key, key)
+
+
+def _traffic(file: Path, raw: Any, base: TrafficSpec, route_id: str = "") -> TrafficSpec:
+    if raw is None:
+        return base
+    if not isinstance(raw, dict):
+        raise SuiteError(file, "must be a mapping {vehicles, pedestrians}", route_id, "traffic", raw)
+    _reject_unknown(file, raw, _TRAFFIC_KEYS, route_id, "traffic")
+    values = {}
+    for key in _TRAFFIC_KEYS:
+        v = raw.get(key, getattr(base, key))
+        if not isinstance(v, int) or isinstance(v, bool) or v < 0:
+            raise SuiteError(file, "must be a non-negative integer", route_id, f"traffic.{key}", v)
+        values[key] = v
+    return TrafficSpec(**values)
+
+
+def _scenario(file: Path, raw: Any, route_id: str, i: int) -> ScenarioSpec:
+    field = f"scenarios[{i}]"
+    if not isinstance(raw, dict):
+        raise SuiteError(file, "must be a mapping {type, at}", route_id, field, raw)
+    _reject_unknown(file, raw, _SCENARIO_KEYS, route_id, field)
+    stype = raw.get("type")
+    if stype not in SCENARIO_TYPES:
+        raise SuiteError(file, f"unknown scenario type; known: {list(SCENARIO_TYPES)}", route_id, f"{field}.type", stype)
+    at = raw.get("at")
+    if not isinstance(at, (int, float)) or isinstance(at, bool) or at < 0:
+        raise SuiteError(file, "must be a non-negative number of metres", route_id, f"{field}.at", at)
+    return ScenarioSpec(type=stype, at=float(at))
+
+
+def _route(file: Path, raw: Any, index: int, base_traffic: TrafficSpec) -> RouteSpec:
+    if not isinstance(raw, dict):
+        raise SuiteError(file, "each route must be a mapping", field=f"routes[{index}]", value=raw)
+    rid = raw.get("id")
+    if not isinstance(rid, str) or not rid:
+        raise SuiteError(file, "route needs a non-empty string id", field=f"routes[{index}].id", value=rid)
+    _reject_unknown(file, raw, _ROUTE_KEYS, rid, "route")
+    edges_raw, wps_raw = raw.get("edges"), raw.get("waypoints")
+    if (edges_raw is None) == (wps_raw is None):
+        raise SuiteError(file, "give exactly one of 'edges' or 'waypoints'", rid, "edges", edges_raw)
+    edges: tuple[str, ...] = ()
+    waypoints: tuple[tuple[float, float], ...] = ()
+    if edges_raw is not None:
+        if not isinstance(edges_raw, list) or not edges_raw or not all(isinstance(e, str) for e in edges_raw):
+            raise SuiteError(file, "must be a non-empty list of edge ids", rid, "edges", edges_raw)
+        edges = tuple(edges_raw)
+    else:
+        ok = isinstance(wps_raw, list) and len(wps_raw) >= 2
+        ok = ok and all(isinstance(w, list) and len(w) == 2 and all(isinstance(c, (int, float)) for c in w) for w in wps_raw)
+        if not ok:
+            raise SuiteError(file, "must be a list of ≥ 2 [x, y] pairs", rid, "waypoints", wps_raw)
+        waypoints = tuple((float(w[0]), float(w[1])) for w in wps_raw)
+    scen_raw = raw.get("scenarios") or []
+    if not isinstance(scen_raw, list):
+        raise SuiteError(file, "must be a list", rid, "scenarios", scen_raw)
+    scenarios = tuple(_scenario(file, s, rid, i) for i, s in enumerate(scen_raw))
+    return RouteSpec(rid, index, edges, waypoints, _traffic(file, raw.get("traffic"), base_traffic, rid), scenarios)
+
+
+def load_suite(name_or_path: str | Path) -> Suite:
+    """Load and validate a suite YAML (network-independent checks)."""
+    file = resolve_suite_path(name_or_path)
+    try:
+        raw = yaml.safe_load(file.read_text())
+    except yaml.YAMLError as exc:
+        raise SuiteError(file, f"not valid YAML: {exc}") from exc
+    if not isinstance(raw, dict):
+        raise SuiteError(file, "top level must be a mapping")
+    _reject_unknown(file, raw, _SUITE_KEYS)
+    for key in ("name", "network", "routes"):
+        if key not in raw:
+            raise SuiteError(file, "missing required key", field=key)
+    name = raw["name"]
+    if not isinstance(name, str) or not name:
+        raise SuiteError(file, "must be a non-empty string", field="name", value=name)
+    net_raw = raw["network"]
+    if not isinstance(net_raw, str):
+        raise SuiteError(file, "must be a file name", field="network", value=net_raw)
+    network = (file.parent / net_raw).resolve()
+    if not network.is_file():
+        raise SuiteError(file, f"network file not found: {network}", field="network", value=net_raw)
+    poly = network.with_name(network.name.replace(".net.xml", ".poly.xml"))
+    step = raw.get("step_length", 0.05)
+    if not isinstance(step, (int, float)) or isinstance(step, bool) or not 0.001 <= step <= 1.0:
+        raise SuiteError(file, "must be a number of seconds in [0.001, 1]", field="step_length", value=step)
+    plan_every = raw.get("plan_every", 2)
+    if not isinstance(plan_every, int) or isinstance(plan_every, bool) or plan_every < 1:
+        raise SuiteError(file, "must be a positive integer", field="plan_every", value=plan_every)
+    traffic = _traffic(file, raw.get("traffic"), TrafficSpec())
+    routes_raw = raw["routes"]
+    if not isinstance(routes_raw, list) or not routes_raw:
+        raise SuiteError(file, "must be a non-empty list", field="routes", value=routes_raw)
+    routes = tuple(_route(file, r, i, traffic) for i, r in enumerate(routes_raw))
+    ids = [r.id for r in routes]
+    dup = sorted({i for i in ids if ids.count(i) > 1})
+    if dup:
+        raise SuiteError(file, "duplicate route id", dup[0], "id", dup[0])
+    return Suite(name, file, network, poly if poly.is_file() else None, float(step), plan_every, traffic, routes)

@@ -1,0 +1,326 @@
+"""The SUMO world through libsumo: the only module that starts, steps and reads SUMO.
+
+One simulation per process (libsumo is a process-global singleton). Units and frames are
+converted here (see ``frames.py``); everything returned is in our frame and SI units.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from pathlib import Path
+from collections.abc import Sequence
+from typing import Any
+
+import numpy as np
+
+from harness.records import Boxes, EgoState, LinkAhead, Snapshot
+from harness.route import Route
+from harness.suite import ScenarioSpec
+from harness.sumo.frames import centre_from_front, front_from_centre, sumo_angle_from_yaw, yaw_from_sumo_angle
+from harness.sumo.traffic import BackgroundTraffic
+
+EGO_ID = "ego"
+EGO_TYPE = "ego_type"
+SENSING_RADIUS_M = 60.0  # [m] actors reported around the ego (covers the 64 m BEV's corners)
+WARMUP_S = 5.0  # [s] background traffic runs this long before the ego is inserted
+START_CLEAR_RADIUS_M = 20.0  # [m] background vehicles this close to the ego's start are removed
+EGO_START_OFFSET_POINTS = 3  # [route points = m] the ego's centre starts this far along the route
+CONTINUATION_EDGES = 3  # edges appended to the ego's SUMO route beyond the route's end
+SUMO_PED_LENGTH_M = 0.215  # [m] SUMO's DEFAULT_PEDTYPE
+SUMO_PED_WIDTH_M = 0.478  # [m]
+SUMO_SPEED_MODE_MOVED = 32  # SPEC §6 / NOTES: speed mode for an externally moved ego
+SUMO_LANE_CHANGE_MODE_OFF = 0
+SUMO_EGO_SPEED_FACTOR = 2.0  # lets the moved ego exceed the lane limit without SUMO clamping its speed
+
+
+def _sumo_binary() -> str:
+    """The ``sumo`` binary name for libsumo's argv[0] (libsumo never executes it)."""
+    return "sumo"
+
+
+@dataclass(frozen=True)
+class WorldConfig:
+    net_path: Path
+    poly_path: Path | None
+    step_length: float  # [s]
+    seed: int
+    vehicles: int  # background vehicles kept alive
+    pedestrians: int  # background pedestrians kept alive
+
+
+class World:
+    """A running SUMO simulation with one ego vehicle.
+
+    ``controlled=True``: the harness moves the ego (controller + bicycle model) every tick.
+    ``controlled=False``: SUMO's driver model drives the ego on its route (the autopilot).
+    """
+
+    def __init__(self, cfg: WorldConfig, route: Route | None = None, scenarios: Sequence[ScenarioSpec] = ()):
+        import libsumo
+
+        self.sim: Any = libsumo
+        self.cfg = cfg
+        if self.sim.simulation.isLoaded():
+            self.sim.close()
+        args = [
+            _sumo_binary(), "-n", str(cfg.net_path),
+            "--step-length", f"{cfg.step_length}",
+            "--seed", str(cfg.seed),
+            "--collision.action", "warn", "--collision.check-junctions", "--collision.mingap-factor", "0",
+            "--no-step-log", "true", "--no-warnings", "true", "--duration-log.disable", "true",
+            "--time-to-teleport", "120", "--ignore-route-errors", "true",
+            "--pedestrian.model", "striping",
+        ]
+        self.sim.start(args)
+        self._define_types()
+        self._tls_ids: tuple[str, ...] = tuple(self.sim.trafficlight.getIDList())
+        self.via_tls: dict[str, str] = {}
+        for tls in self._tls_ids:
+            for links in self.sim.trafficlight.getControlledLinks(tls):
+                for _in, _out, via in links:
+                    self.via_tls[via] = tls
+        drive, walk = self._edge_classes()
+        self.walk_edges = walk
+        self._drive_set = set(drive)
+        rng = np.random.default_rng(cfg.seed)
+        self.traffic = BackgroundTraffic(self.sim, rng, drive, walk, cfg.vehicles, cfg.pedestrians)
+        self.traffic.populate()
+        self.static_ids: set[str] = set()  # parked/static scenario vehicles -> obstacles
+        self.scenario_vehicles: set[str] = set()
+        self.scenario_persons: set[str] = set()
+        self._t0 = 0.0
+        self._ego: EgoState | None = None
+        self.controlled = True
+        self._route: Route | None = None
+        self._sumo_edges: list[str] = []  # the ego's SUMO route: ours plus a continuation
+        self._lane_len: dict[str, float] = {}
+        self._steps_since_route_check = 0
+        self._scenario_specs = tuple(scenarios)
+        self.director: Any = None  # scenario director, created when the ego is inserted
+        self.step_n(int(round(WARMUP_S / cfg.step_length)))
+
+    # ------------------------------------------------------------------ set-up
+    def _define_types(self) -> None:
+        vt = self.sim.vehicletype
+        vt.copy("DEFAULT_VEHTYPE", "bg_car")
+        vt.setLength("bg_car", 4.5)
+        vt.setWidth("bg_car", 1.9)
+        vt.copy("DEFAULT_VEHTYPE", EGO_TYPE)
+        vt.setLength(EGO_TYPE, 4.9)
+        vt.setWidth(EGO_TYPE, 2.1)
+        vt.setSpeedFactor(EGO_TYPE, 1.0)
+        vt.setSpeedDeviation(EGO_TYPE, 0.0)
+        vt.setColor(EGO_TYPE, (255, 0, 0, 255))
+
+    def _edge_classes(self) -> tuple[list[str], list[str]]:
+        drive, walk = [], []
+        for e in self.sim.edge.getIDList():
+            if e.startswith(":"):
+                continue
+            n = self.sim.edge.getLaneNumber(e)
+            allowed = [self.sim.lane.getAllowed(f"{e}_{i}") for i in range(n)]
+            disallowed = [self.sim.lane.getDisallowed(f"{e}_{i}") for i in range(n)]
+            if any((not a or "passenger" in a) and "passenger" not in d for a, d in zip(allowed, disallowed)):
+                drive.append(e)
+            if allowed and "pedestrian" in allowed[0]:
+                walk.append(e)
+        return sorted(drive), sorted(walk)
+
+    # ------------------------------------------------------------------ ego
+    def insert_ego(self, route: Route, controlled: bool) -> EgoState:
+        """Insert the ego at the route's start, standing, heading along the route."""
+        self._route, self.controlled = route, controlled
+        x0, y0 = (float(v) for v in route.points[0])
+        yaw0 = route.start_yaw
+        k = min(EGO_START_OFFSET_POINTS, len(route.points) - 1)
+        cx, cy = (float(v) for v in route.points[k])  # rear bumper near the route start
+        for vid in list(self.traffic.vehicles):
+            try:
+                vx, vy = self.sim.vehicle.getPosition(vid)
+            except self.sim.TraCIException:
+                continue
+            if math.hypot(vx - x0, vy - y0) < START_CLEAR_RADIUS_M:
+                self.sim.vehicle.remove(vid)
+                self.traffic.vehicles.discard(vid)
+        self._sumo_edges = list(route.edges) + self._continuation(route.edges[-1])
+        self.sim.route.add("ego_route", self._sumo_edges)
+        self.sim.vehicle.add(EGO_ID, "ego_route", typeID=EGO_TYPE, departSpeed="0", departPos="base", arrivalPos="max")
+        self._ego = EgoState(cx, cy, yaw0, 0.0)
+        self._move_ego(self._ego)
+        if controlled:
+            self.sim.vehicle.setSpeedMode(EGO_ID, SUMO_SPEED_MODE_MOVED)
+            self.sim.vehicle.setLaneChangeMode(EGO_ID, SUMO_LANE_CHANGE_MODE_OFF)
+            self.sim.vehicle.setSpeedFactor(EGO_ID, SUMO_EGO_SPEED_FACTOR)
+        self.step()
+        self._t0 = self.sim.simulation.getTime()
+        self.sim.vehicle.subscribeContext(EGO_ID, self.sim.constants.CMD_GET_VEHICLE_VARIABLE, SENSING_RADIUS_M,
+                                          self._actor_vars())
+        self.sim.vehicle.subscribeContext(EGO_ID, self.sim.constants.CMD_GET_PERSON_VARIABLE, SENSING_RADIUS_M,
+                                          self._actor_vars())
+        self.sim.simulationStep(self.sim.simulation.getTime())  # refresh subscriptions, no time advance
+        if not controlled:
+            self._ego = self._read_ego()
+        if self._scenario_specs:
+            from harness.sumo.scenarios import ScenarioDirector
+
+            self.director = ScenarioDirector(self, route, self._scenario_specs, np.random.default_rng(self.cfg.seed + 1))
+        return self._ego
+
+    def steer_noise(self, t: float) -> float:
+        """[rad] steering disturbance of the control_loss scenario at time t (0 otherwise)."""
+        return float(self.director.steer_noise(t)) if self.director is not None else 0.0
+
+    def _continuation(self, last_edge: str) -> list[str]:
+        """Edges beyond the route's end (straight on where possible), so the ego can drive past it."""
+        out: list[str] = []
+        edge = last_edge
+        for _ in range(CONTINUATION_EDGES):
+            succ: dict[str, str] = {}
+            for i in range(self.sim.edge.getLaneNumber(edge)):
+                for to_lane, *_r, direction, _len in self.sim.lane.getLinks(f"{edge}_{i}"):
+                    to_edge = to_lane.rsplit("_", 1)[0]
+                    if direction != "t" and to_edge in self._drive_set:
+                        succ.setdefault(direction, to_edge)
+            nxt = succ.get("s") or next(iter(sorted(succ.values())), "")
+            if not nxt or nxt in out:
+                break
+            out.append(nxt)
+            edge = nxt
+        return out
+
+    def _actor_vars(self) -> list[int]:
+        c = self.sim.constants
+        return [c.VAR_POSITION, c.VAR_ANGLE, c.VAR_SPEED, c.VAR_LENGTH, c.VAR_WIDTH]
+
+    def _move_ego(self, s: EgoState) -> None:
+        fx, fy = front_from_centre(s.x, s.y, s.yaw, s.length)
+        self.sim.vehicle.moveToXY(EGO_ID, "", -1, fx, fy, sumo_angle_from_yaw(s.yaw), keepRoute=2)
+
+    def apply_ego(self, s: EgoState) -> None:
+        """Place the controlled ego for the next step (SPEC §6)."""
+        self._ego = s
+        self._move_ego(s)
+
+    def _read_ego(self) -> EgoState:
+        v = self.sim.vehicle
+        fx, fy = v.getPosition(EGO_ID)
+        yaw = yaw_from_sumo_angle(v.getAngle(EGO_ID))
+        cx, cy = centre_from_front(fx, fy, yaw, 4.9)
+        return EgoState(cx, cy, yaw, v.getSpeed(EGO_ID))
+
+    def _keep_route(self) -> None:
+        """Keep the ego's SUMO route = the rest of our route, so junction foes see it (SPEC §6)."""
+        assert self._route is not None
+        edge = self.sim.vehicle.getRoadID(EGO_ID)
+        if not edge or edge.startswith(":") or edge not in self._sumo_edges:
+            return
+        k = self._sumo_edges.index(edge)
+        want = tuple(self._sumo_edges[k:])
+        if tuple(self.sim.vehicle.getRoute(EGO_ID))[self.sim.vehicle.getRouteIndex(EGO_ID):] != want:
+            try:
+                self.sim.vehicle.setRoute(EGO_ID, list(want))
+            except self.sim.TraCIException:
+                pass
+
+    # ------------------------------------------------------------------ stepping
+    def step(self) -> None:
+        self.sim.simulationStep()
+        self.traffic.replenish()
+        if self.director is not None and self._ego is not None:
+            self.director.update(self.time, self._ego)
+        if self._route is not None and EGO_ID in self.sim.simulation.getArrivedIDList():
+            raise RuntimeError("the ego left the network at the end of its SUMO route (a dead end after the route)")
+        if self._route is not None and self.controlled:
+            self.sim.vehicle.setPreviousSpeed(EGO_ID, max(self._ego.speed, 0.0) if self._ego else 0.0)
+            self._keep_route()
+
+    def step_n(self, n: int) -> None:
+        for _ in range(n):
+            self.step()
+
+    @property
+    def time(self) -> float:
+        """[s] since the ego was inserted."""
+        return self.sim.simulation.getTime() - self._t0
+
+    def ego_present(self) -> bool:
+        return EGO_ID in self.sim.vehicle.getIDList()
+
+    # ------------------------------------------------------------------ snapshot
+    def snapshot(self) -> Snapshot:
+        sim = self.sim
+        ego = self._ego if self.controlled else self._read_ego()
+        assert ego is not None
+        if not self.controlled:
+            self._ego = ego
+        lane = sim.vehicle.getLaneID(EGO_ID)
+        link = self._link_ahead(lane)
+        res = sim.vehicle.getContextSubscriptionResults(EGO_ID)
+        persons = self.traffic.persons | self.scenario_persons
+        movers = self.traffic.vehicles | self.scenario_vehicles
+        veh = [(k, r) for k, r in res.items() if k in movers and k not in self.static_ids]
+        ped = [(k, r) for k, r in res.items() if k in persons]
+        obs = [(k, r) for k, r in res.items() if k in self.static_ids]
+        tls_states = {t: sim.trafficlight.getRedYellowGreenState(t) for t in self._tls_ids}
+        collisions = []
+        for c in sim.simulation.getCollisions():
+            other = c.victim if c.collider == EGO_ID else (c.collider if c.victim == EGO_ID else "")
+            if other:
+                collisions.append((other, "pedestrian" if other in persons else "vehicle"))
+        return Snapshot(
+            t=self.time, ego=ego, ego_lane=lane, link_ahead=link,
+            vehicles=self._boxes(veh), pedestrians=self._boxes(ped), obstacles=self._obstacles(obs),
+            tls_states=tls_states, sumo_collisions=tuple(collisions),
+        )
+
+    def _obstacles(self, items: list[tuple[str, dict[int, Any]]]) -> Boxes:
+        boxes = self._boxes(items)
+        if self.director is None:
+            return boxes
+        extra = self.director.obstacles()
+        if not len(extra):
+            return boxes
+        return Boxes(boxes.ids + extra.ids, np.vstack([boxes.xy, extra.xy]), np.concatenate([boxes.yaw, extra.yaw]),
+                     np.concatenate([boxes.length, extra.length]), np.concatenate([boxes.width, extra.width]),
+                     np.concatenate([boxes.speed, extra.speed]))
+
+    def _link_ahead(self, lane: str) -> LinkAhead | None:
+        if not lane or lane.startswith(":"):
+            return None
+        links = self.sim.vehicle.getNextLinks(EGO_ID)
+        if not links:
+            return None
+        _to, via, _prio, _open, _foe, state, _dir, _len = links[0]
+        if lane not in self._lane_len:
+            self._lane_len[lane] = self.sim.lane.getLength(lane)
+        dist = self._lane_len[lane] - self.sim.vehicle.getLanePosition(EGO_ID)
+        return LinkAhead(lane, via, state, self.via_tls.get(via, ""), float(dist))
+
+    def _boxes(self, items: list[tuple[str, dict[int, Any]]]) -> Boxes:
+        if not items:
+            return Boxes.empty()
+        c = self.sim.constants
+        n = len(items)
+        xy = np.empty((n, 2))
+        yaw = np.empty(n)
+        length = np.empty(n)
+        width = np.empty(n)
+        speed = np.empty(n)
+        for i, (_k, r) in enumerate(items):
+            yaw[i] = yaw_from_sumo_angle(r[c.VAR_ANGLE])
+            # persons report length/width per type, not per person: use SUMO's pedestrian defaults
+            length[i] = r.get(c.VAR_LENGTH, SUMO_PED_LENGTH_M)
+            width[i] = r.get(c.VAR_WIDTH, SUMO_PED_WIDTH_M)
+            fx, fy = r[c.VAR_POSITION]
+            xy[i] = centre_from_front(fx, fy, yaw[i], length[i])
+            speed[i] = r[c.VAR_SPEED]
+        return Boxes(tuple(k for k, _ in items), xy, yaw, length, width, speed)
+
+    # ------------------------------------------------------------------ misc
+    def sumo_version(self) -> str:
+        return str(self.sim.getVersion()[1])
+
+    def close(self) -> None:
+        if self.sim.simulation.isLoaded():
+            self.sim.close()
