@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import numbers
 from dataclasses import dataclass
 from typing import Protocol, runtime_checkable
 
@@ -52,16 +53,26 @@ class Plan:
     initial_waypoints: np.ndarray | None = None  # float32 [T, 2|3] w before refinement (for videos)
 
     def __post_init__(self) -> None:
-        w = np.asarray(self.waypoints)
+        try:
+            w = np.asarray(self.waypoints, dtype=np.float64)
+        except (TypeError, ValueError) as exc:
+            raise PlanError(f"plan waypoints must be numeric: {exc}") from exc
         if w.ndim != 2 or w.shape[0] < 1 or w.shape[1] not in (2, 3):
             raise PlanError(f"plan waypoints must have shape [T, 2] or [T, 3], got {w.shape}")
-        if not np.isfinite(w).all():
-            raise PlanError("plan waypoints contain NaN or inf")
+        with np.errstate(over="ignore"):
+            w32 = w.astype(np.float32)  # [T, 2|3]; finite float64 beyond float32 range becomes inf here
+        if not np.isfinite(w32).all():
+            raise PlanError("plan waypoints contain NaN or inf (or values beyond float32 range)")
         if self.mode not in PLAN_MODES:
             raise PlanError(f"plan mode must be one of {PLAN_MODES}, got {self.mode!r}")
-        if self.think_score is not None and not math.isfinite(self.think_score):
-            raise PlanError(f"think_score must be finite, got {self.think_score!r}")
-        object.__setattr__(self, "waypoints", w.astype(np.float32, copy=False))
+        if self.think_score is not None:
+            if not isinstance(self.think_score, numbers.Real):
+                raise PlanError(f"think_score must be a number, got {self.think_score!r}")
+            score = float(self.think_score)
+            if not math.isfinite(score):
+                raise PlanError(f"think_score must be finite, got {self.think_score!r}")
+            object.__setattr__(self, "think_score", score)
+        object.__setattr__(self, "waypoints", w32)
 
 
 @runtime_checkable

@@ -96,7 +96,9 @@ TERMINATION_KIND: dict[str, str] = {"route_deviation": "route_dev", "vehicle_blo
 COLLISION_MIN_AREA_M = 3.0  # [m] (LB) atomic_criteria.py CollisionTest.MIN_AREA_OF_COLLISION
 COLLISION_MAX_AREA_M = 5.0  # [m] (LB) atomic_criteria.py CollisionTest.MAX_AREA_OF_COLLISION
 COLLISION_MAX_ID_TIME_S = 5.0  # [s] (LB) atomic_criteria.py CollisionTest.MAX_ID_TIME
-PEDESTRIAN_MIN_SIZE_M = 0.8  # [m] SPEC §5/§7 pedestrian boxes inflated to >= 0.8 m (not LB)
+# [m] pedestrian collision boxes are at least this big: CARLA's walker bounding box is ~0.37 m
+# across, SUMO's default pedestrian 0.215 x 0.478 m (the BEV inflates them to 0.8 m, SPEC §5)
+PEDESTRIAN_MIN_SIZE_M = 0.4
 
 # --- traffic lights and stop signs ------------------------------------------------------
 RED_LIGHT_DISTANCE_M = 15.0  # [m] (LB) atomic_criteria.py RunningRedLightTest.DISTANCE_LIGHT

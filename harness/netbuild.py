@@ -35,6 +35,7 @@ NETCONVERT_OPTIONS: tuple[str, ...] = (
     "--default.sidewalk-width", "2.0",
     "--crossings.guess",  # pedestrian crossings (+ walking areas) at junctions
     "--no-turnarounds",
+    "--default.junctions.radius", "8",  # [m] kerb radius: CARLA-like corners (SUMO's 4 m made 3 m turns)
     "--tls.default-type", "static",
     "--junctions.corner-detail", "5",
     "--output.original-names", "false",

@@ -7,6 +7,7 @@ happen in ``harness.sumo.routing`` when routes are resolved against the network.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, fields
 from pathlib import Path
 from typing import Any
@@ -123,7 +124,7 @@ def _scenario(file: Path, raw: Any, route_id: str, i: int) -> ScenarioSpec:
     if stype not in SCENARIO_TYPES:
         raise SuiteError(file, f"unknown scenario type; known: {list(SCENARIO_TYPES)}", route_id, f"{field}.type", stype)
     at = raw.get("at")
-    if not isinstance(at, (int, float)) or isinstance(at, bool) or at < 0:
+    if not isinstance(at, (int, float)) or isinstance(at, bool) or not math.isfinite(at) or at < 0:
         raise SuiteError(file, "must be a non-negative number of metres", route_id, f"{field}.at", at)
     return ScenarioSpec(type=stype, at=float(at))
 
@@ -179,7 +180,7 @@ def load_suite(name_or_path: str | Path) -> Suite:
     network = (file.parent / net_raw).resolve()
     if not network.is_file():
         raise SuiteError(file, f"network file not found: {network}", field="network", value=net_raw)
-    poly = network.with_name(network.name.replace(".net.xml", ".poly.xml"))
+    poly = network.with_name(network.name.removesuffix(".net.xml") + ".poly.xml")  # never the network itself
     step = raw.get("step_length", 0.05)
     if not isinstance(step, (int, float)) or isinstance(step, bool) or not 0.001 <= step <= 1.0:
         raise SuiteError(file, "must be a number of seconds in [0.001, 1]", field="step_length", value=step)

@@ -52,12 +52,14 @@ def _load_class(spec: str) -> Any:
         try:
             mod_spec.loader.exec_module(module)
         except Exception as exc:
+            sys.modules.pop(mod_name, None)  # no half-imported module left behind
             raise PolicyLoadError(f"--policy {spec!r}: importing {path} failed: {type(exc).__name__}: {exc}") from exc
     else:
         try:
             module = importlib.import_module(target)
-        except ImportError as exc:
-            raise PolicyLoadError(f"--policy {spec!r}: cannot import module {target!r}: {exc}") from exc
+        except Exception as exc:  # ImportError, or the plug-in module itself raising while imported
+            raise PolicyLoadError(f"--policy {spec!r}: cannot import module {target!r}: "
+                                  f"{type(exc).__name__}: {exc}") from exc
     cls = getattr(module, cls_name, None)
     if cls is None:
         raise PolicyLoadError(f"--policy {spec!r}: {target!r} has no attribute {cls_name!r}")

@@ -19,7 +19,8 @@ def yaw_from_sumo_angle(angle_deg: float) -> float:
 
 def sumo_angle_from_yaw(yaw: float) -> float:
     """Yaw [rad] -> SUMO compass degrees in [0, 360)."""
-    return (90.0 - math.degrees(yaw)) % 360.0
+    angle = (90.0 - math.degrees(yaw)) % 360.0
+    return 0.0 if angle >= 360.0 else angle  # a tiny negative % 360.0 rounds to 360.0
 
 
 def centre_from_front(x_front: float, y_front: float, yaw: float, length: float) -> tuple[float, float]:

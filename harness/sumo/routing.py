@@ -48,7 +48,8 @@ def _edges_from_waypoints(net: Any, suite: Suite, spec: RouteSpec) -> list[str]:
     edges: list[str] = []
     snapped = []
     for i, (x, y) in enumerate(spec.waypoints):
-        cands = [(d, ln) for ln, d in net.getNeighboringLanes(x, y, 10.0) if _drivable(ln)]
+        cands = [(d, ln) for ln, d in net.getNeighboringLanes(x, y, 10.0, includeJunctions=False)
+                 if _drivable(ln) and not ln.getID().startswith(":")]  # snap to normal edges, not junction lanes
         if not cands:
             raise SuiteError(suite.path, "no drivable lane within 10 m", spec.id, f"waypoints[{i}]", [x, y])
         snapped.append(min(cands, key=lambda c: c[0])[1].getEdge())
@@ -84,18 +85,21 @@ def _check_edges(net: Any, suite: Suite, spec: RouteSpec, edges: list[str]) -> l
 
 
 def _via_chain(net: Any, conn: Any) -> list[Any]:
-    """The internal lanes of a connection, in order (left turns may have two)."""
+    """The internal lanes of a connection, in order (left turns may have two).
+
+    SUMO writes an internal lane's onward connection with the final target lane as ``to``
+    and the next internal lane, if any, as ``via``.
+    """
     chain = []
     via_id = conn.getViaLaneID()
     target = conn.getToLane().getID()
     while via_id:
         lane = net.getLane(via_id)
         chain.append(lane)
-        nxt = [c for c in lane.getOutgoing()]
         via_id = ""
-        for c in nxt:
-            if c.getToLane().getID() == target or c.getToLane().getID().startswith(":"):
-                via_id = c.getToLane().getID() if c.getToLane().getID().startswith(":") else ""
+        for c in lane.getOutgoing():
+            if c.getToLane().getID() == target:
+                via_id = c.getViaLaneID() or ""
                 break
     return chain
 

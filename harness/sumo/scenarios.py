@@ -25,15 +25,18 @@ LEAD_BRAKE_GAP_M = 22.0  # [m] leader inserted this far ahead of the ego
 LEAD_BRAKE_AFTER_S = 2.5  # [s] the leader brakes this long after insertion
 LEAD_BRAKE_DECEL = 8.0  # [m/s^2] its deceleration (≥ 6 m/s^2: a hard brake)
 LEAD_BRAKE_HOLD_S = 5.0  # [s] it stands this long, then drives on
-PED_TRIGGER_AHEAD_M = 28.0  # [m] the pedestrian starts this far ahead of the ego
+LEAD_BRAKE_MAX_LEADER_M = 45.0  # [m] an existing leader this close becomes the braking car
 PED_SPEED = 1.6  # [m/s] crossing speed
+PED_ENTER_AHEAD_M = 20.0  # [m] ego distance when the pedestrian reaches the ego lane (10–25 m)
+PED_MAX_AHEAD_M = 55.0  # [m] cap on the spawn distance ahead
+PED_LANE_HALF_WIDTH_M = 1.75  # [m]
 PED_START_OFFSET_M = 4.5  # [m] lateral start offset right of the route centreline
 PARKED_LATERAL_M = 2.3  # [m] parked car centre right of the lane centre (protrudes into the lane)
 RUNNER_SPEED = 12.0  # [m/s]
 CONTROL_LOSS_S = 1.0  # [s] duration of the steering noise
 CONTROL_LOSS_AMPLITUDE = 0.12  # [rad]
 TRIGGER_LEAD_M = {  # [m] how far before ``at`` each scenario arms
-    "lead_brake": 30.0, "ped_crossing": PED_TRIGGER_AHEAD_M, "parked_obstacle": 80.0,
+    "lead_brake": 30.0, "ped_crossing": 0.0, "parked_obstacle": 80.0,
     "red_light_runner": 0.0, "junction_crossing": 0.0, "cut_in": 25.0, "control_loss": 0.0,
 }
 
@@ -56,7 +59,6 @@ class ScenarioDirector:
         self.static_boxes: list[tuple[str, float, float, float, float, float]] = []  # (id, x, y, yaw, l, w)
         self._n = 0
         self._noise_window: tuple[float, float] | None = None
-        self._hold_ego = False
 
     # -------------------------------------------------------------- public
     def update(self, t: float, ego: EgoState) -> None:
@@ -71,7 +73,6 @@ class ScenarioDirector:
             step = getattr(self, f"_step_{act.spec.type}", None)
             if step is not None and act.state != "done":
                 step(act, t, ego)
-        self._privileged_brake(ego)
 
     def steer_noise(self, t: float) -> float:
         if self._noise_window is None:
@@ -124,35 +125,14 @@ class ScenarioDirector:
     def _alive(self, vid: str) -> bool:
         return bool(vid) and vid in self.sim.vehicle.getIDList()
 
-    def _privileged_brake(self, ego: EgoState) -> None:
-        """The autopilot perceives scripted pedestrians and parked cars that SUMO's driver model ignores."""
-        if self.world.controlled:
-            return
-        hazard = False
-        c, sn = math.cos(ego.yaw), math.sin(ego.yaw)
-        for pid in list(self.world.scenario_persons):
-            try:
-                px, py = self.sim.person.getPosition(pid)
-            except self.sim.TraCIException:
-                continue
-            dx, dy = px - ego.x, py - ego.y
-            ahead, lat = dx * c + dy * sn, -dx * sn + dy * c
-            hazard |= 0.0 < ahead < 25.0 and abs(lat) < 2.8
-        for _id, bx, by, _yaw, _l, bw in self.static_boxes:
-            dx, dy = bx - ego.x, by - ego.y
-            ahead, lat = dx * c + dy * sn, -dx * sn + dy * c
-            hazard |= 0.0 < ahead < 20.0 and abs(lat) < 1.05 + 0.5 * bw + 0.3
-        if hazard != self._hold_ego:
-            self.sim.vehicle.setSpeed("ego", 0.0 if hazard else -1.0)
-            self._hold_ego = hazard
-
     # -------------------------------------------------------------- lead_brake (S2)
     def _start_lead_brake(self, act: _Active, ego: EgoState) -> None:
-        s = self.tracker.index + LEAD_BRAKE_GAP_M
-        act.actor = self._add_vehicle_at(s, max(ego.speed, 6.0), "lead")
-        if act.actor:
-            self.sim.vehicle.setSpeedMode(act.actor, 0)
-            self.sim.vehicle.setLaneChangeMode(act.actor, 0)
+        """The ego's leader (or a car inserted ahead if the lane is free) will brake hard."""
+        leader = self.sim.vehicle.getLeader("ego", LEAD_BRAKE_MAX_LEADER_M)
+        if leader and leader[0] and leader[0] not in self.world.static_ids:
+            act.actor = leader[0]
+            return
+        act.actor = self._add_vehicle_at(self.tracker.index + LEAD_BRAKE_GAP_M, max(ego.speed, 6.0), "lead")
 
     def _step_lead_brake(self, act: _Active, t: float, ego: EgoState) -> None:
         if not self._alive(act.actor):
@@ -161,18 +141,20 @@ class ScenarioDirector:
         v = self.sim.vehicle
         if act.state == "start" and t - act.t0 >= LEAD_BRAKE_AFTER_S:
             v.setDecel(act.actor, LEAD_BRAKE_DECEL)
+            v.setEmergencyDecel(act.actor, LEAD_BRAKE_DECEL + 1.0)
             v.slowDown(act.actor, 0.0, max(v.getSpeed(act.actor) / LEAD_BRAKE_DECEL, 0.05))
             act.state, act.data["t_brake"] = "braking", t
         elif act.state == "braking" and t - act.data["t_brake"] >= LEAD_BRAKE_HOLD_S:
             v.setSpeed(act.actor, -1.0)
-            v.setSpeedMode(act.actor, 31)
+            v.setDecel(act.actor, 4.5)
             act.state = "done"
-        elif act.state == "start":
-            v.setSpeed(act.actor, max(ego.speed, 6.0))
 
     # -------------------------------------------------------------- ped_crossing (S3)
     def _start_ped_crossing(self, act: _Active, ego: EgoState) -> None:
-        x, y, yaw = self._point(self.tracker.index + PED_TRIGGER_AHEAD_M)
+        # place the pedestrian so that it steps into the ego lane when the ego is PED_ENTER_AHEAD_M away
+        t_enter = (PED_START_OFFSET_M - PED_LANE_HALF_WIDTH_M) / PED_SPEED  # [s]
+        ahead = min(PED_ENTER_AHEAD_M + max(ego.speed, 0.0) * t_enter, PED_MAX_AHEAD_M)
+        x, y, yaw = self._point(self.tracker.index + ahead)
         nx, ny = math.sin(yaw), -math.cos(yaw)  # unit vector to the right of the route
         start = (x + PED_START_OFFSET_M * nx, y + PED_START_OFFSET_M * ny)
         walk = (-nx, -ny)  # towards the left

@@ -18,6 +18,7 @@ from harness.records import Boxes, EgoState, LinkAhead, Snapshot
 from harness.route import Route
 from harness.suite import ScenarioSpec
 from harness.sumo.frames import centre_from_front, front_from_centre, sumo_angle_from_yaw, yaw_from_sumo_angle
+from harness.sumo.guard import autopilot_hazard
 from harness.sumo.traffic import BackgroundTraffic
 
 EGO_ID = "ego"
@@ -26,6 +27,7 @@ SENSING_RADIUS_M = 60.0  # [m] actors reported around the ego (covers the 64 m B
 WARMUP_S = 5.0  # [s] background traffic runs this long before the ego is inserted
 START_CLEAR_RADIUS_M = 20.0  # [m] background vehicles this close to the ego's start are removed
 EGO_START_OFFSET_POINTS = 3  # [route points = m] the ego's centre starts this far along the route
+EGO_AUTOPILOT_DECEL = 6.0  # [m/s^2] comfortable-hard braking of the autopilot ego
 CONTINUATION_EDGES = 3  # edges appended to the ego's SUMO route beyond the route's end
 SUMO_PED_LENGTH_M = 0.215  # [m] SUMO's DEFAULT_PEDTYPE
 SUMO_PED_WIDTH_M = 0.478  # [m]
@@ -93,6 +95,7 @@ class World:
         self._ego: EgoState | None = None
         self.controlled = True
         self._route: Route | None = None
+        self._autopilot_held = False  # the guard holds the autopilot ego
         self._sumo_edges: list[str] = []  # the ego's SUMO route: ours plus a continuation
         self._lane_len: dict[str, float] = {}
         self._steps_since_route_check = 0
@@ -112,6 +115,8 @@ class World:
         vt.setSpeedFactor(EGO_TYPE, 1.0)
         vt.setSpeedDeviation(EGO_TYPE, 0.0)
         vt.setColor(EGO_TYPE, (255, 0, 0, 255))
+        vt.setDecel(EGO_TYPE, EGO_AUTOPILOT_DECEL)  # the autopilot may brake harder than background cars
+        vt.setEmergencyDecel(EGO_TYPE, EGO_AUTOPILOT_DECEL + 2.0)
 
     def _edge_classes(self) -> tuple[list[str], list[str]]:
         drive, walk = [], []
@@ -268,11 +273,21 @@ class World:
             other = c.victim if c.collider == EGO_ID else (c.collider if c.victim == EGO_ID else "")
             if other:
                 collisions.append((other, "pedestrian" if other in persons else "vehicle"))
-        return Snapshot(
+        snap = Snapshot(
             t=self.time, ego=ego, ego_lane=lane, link_ahead=link,
             vehicles=self._boxes(veh), pedestrians=self._boxes(ped), obstacles=self._obstacles(obs),
             tls_states=tls_states, sumo_collisions=tuple(collisions),
         )
+        if not self.controlled:
+            self._guard_autopilot(snap)
+        return snap
+
+    def _guard_autopilot(self, snap: Snapshot) -> None:
+        """Hold the autopilot ego for hazards SUMO's driver model does not perceive."""
+        hazard = autopilot_hazard(snap.ego, snap.pedestrians, self.scenario_persons, snap.obstacles)
+        if hazard != self._autopilot_held:
+            self.sim.vehicle.setSpeed(EGO_ID, 0.0 if hazard else -1.0)
+            self._autopilot_held = hazard
 
     def _obstacles(self, items: list[tuple[str, dict[int, Any]]]) -> Boxes:
         boxes = self._boxes(items)
@@ -291,7 +306,8 @@ class World:
         links = self.sim.vehicle.getNextLinks(EGO_ID)
         if not links:
             return None
-        _to, via, _prio, _open, _foe, state, _dir, _len = links[0]
+        # libsumo: (to lane, has priority, is open, has foe, via lane, state, direction, length)
+        _to, _prio, _open, _foe, via, state, _dir, _len = links[0]
         if lane not in self._lane_len:
             self._lane_len[lane] = self.sim.lane.getLength(lane)
         dist = self._lane_len[lane] - self.sim.vehicle.getLanePosition(EGO_ID)

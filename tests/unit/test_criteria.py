@@ -155,9 +155,11 @@ def test_vehicle_not_touching_is_no_collision() -> None:
     assert crit.events == []
 
 
-def test_pedestrian_box_inflated_to_0p8m() -> None:
-    # 0.3 m pedestrian centred 0.3 m past the ego front (12.45): touches only once inflated
-    ped = boxes(("p1", 12.75, 0.0), length=0.3, width=0.3)
+def test_pedestrian_box_inflated_to_0p4m() -> None:
+    # 0.2 m pedestrian centred 0.15 m past the ego front (12.45): spans 12.5-12.7 as is,
+    # 12.4-12.8 once inflated to 0.4 m, so it touches only once inflated
+    assert C.PEDESTRIAN_MIN_SIZE_M == 0.4
+    ped = boxes(("p1", 12.6, 0.0), length=0.2, width=0.2)
     crit = run([snap(0.0, 10.0, pedestrians=ped)])
     assert kinds(crit) == ["collisions_pedestrian"]
     assert crit.events[0].actor_type == "pedestrian"
@@ -255,7 +257,7 @@ def test_hitting_another_actor_frees_the_first_id() -> None:
 
 
 def test_at_most_one_collision_per_tick() -> None:
-    ped = boxes(("p1", 12.75, 1.0), length=0.5, width=0.5)
+    ped = boxes(("p1", 12.6, 1.0), length=0.5, width=0.5)
     crit = run([snap(0.0, 10.0, vehicles=car_ahead(10.0), pedestrians=ped)])
     assert kinds(crit) == ["collisions_pedestrian"]
 
@@ -263,11 +265,11 @@ def test_at_most_one_collision_per_tick() -> None:
 def test_same_car_ignored_but_other_contact_of_tick_counts() -> None:
     crit = run(
         [
-            snap(0.0, 10.0, pedestrians=boxes(("p1", 12.75, 0.0), length=0.5, width=0.5)),
+            snap(0.0, 10.0, pedestrians=boxes(("p1", 12.6, 0.0), length=0.5, width=0.5)),
             snap(
                 1.0,
                 14.0,
-                pedestrians=boxes(("p1", 16.75, 0.0), length=0.5, width=0.5),
+                pedestrians=boxes(("p1", 16.6, 0.0), length=0.5, width=0.5),
                 vehicles=boxes(("v2", 14.0, -1.5)),
             ),
         ]

@@ -1,0 +1,283 @@
+"""Closed-loop episodes on the real SUMO (libsumo), tiny networks from conftest.py, no mocks.
+
+Each test drives one short route (≈ 190–280 m) with a built-in or a scripted plug-in policy
+(tests/integration/plugins/) and checks the row the harness writes for it.
+"""
+
+from __future__ import annotations
+
+import csv
+import math
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import yaml
+
+from harness.jobs import JobResult, RouteJob, execute_job
+from harness.report import read_infractions, read_route_rows
+from harness.run_command import RunRequest, run_suite
+from harness.scoring import PENALTY_COLLISION_VEHICLE, PENALTY_STOP, PENALTY_TRAFFIC_LIGHT, PROFILES
+from harness.suite import load_suite
+from harness.sumo.routing import resolve_route
+from harness.sumo.world import EGO_ID, World
+
+pytestmark = pytest.mark.integration
+
+ROOT = Path(__file__).resolve().parents[2]
+PLUGINS = Path(__file__).resolve().parent / "plugins"
+SIGNAL_IGNORER = f"{PLUGINS / 'signal_ignorer.py'}:SignalIgnorer"
+NEVER_MOVING = f"{PLUGINS / 'scripted.py'}:NeverMoving"
+STRAIGHT_AHEAD = f"{PLUGINS / 'scripted.py'}:StraightAhead"
+STOP_THEN_GO = f"{PLUGINS / 'scripted.py'}:StopThenGo"
+
+# SPEC §8 routes.csv columns, copied from the spec (not from harness.report)
+SPEC_ROUTE_COLUMNS = (
+    "suite route_id seed policy mode scoring status termination DS RC IS route_length_m km_driven "
+    "collisions_pedestrian collisions_vehicle collisions_layout red_light stop_infraction outside_route_lanes_m "
+    "route_dev route_timeout vehicle_blocked think_ratio planner_ms_mean planner_ms_p95 ticks sim_time_s "
+    "wall_time_s realtime_factor harness_version sumo_version config_hash"
+).split()
+COUNT_COLUMNS = ("collisions_pedestrian", "collisions_vehicle", "collisions_layout", "red_light", "stop_infraction",
+                 "route_dev", "route_timeout", "vehicle_blocked")
+METRIC_COLUMNS = ("DS", "RC", "IS", *COUNT_COLUMNS, "outside_route_lanes_m", "km_driven", "ticks", "sim_time_s",
+                  "termination", "status")
+
+
+def run(suite: Path, route_id: str, policy: str, *, seed: int = 0, scoring: str = "longest6",
+        kwargs: tuple[tuple[str, object], ...] = (), world_factory: object = None) -> JobResult:
+    job = RouteJob(str(suite), route_id, seed, policy, "instant", scoring, kwargs)
+    return execute_job(job, world_factory=world_factory)
+
+
+def assert_score_consistent(res: JobResult, scoring: str = "longest6") -> None:
+    """DS = RC × IS; IS = Π penalties of the counted events (× the outside factor, 1 when 0 m);
+    every count column = the number of its events."""
+    row = res.row
+    assert row.DS == pytest.approx(row.RC * row.IS, abs=1e-9)
+    assert row.outside_route_lanes_m == 0.0, f"unexpected metres outside the route lanes: {row}"
+    penalties = PROFILES[scoring].penalties()
+    assert res.penalties == [penalties.get(e.kind, 1.0) for e in res.events]
+    assert row.IS == pytest.approx(math.prod(res.penalties), abs=1e-12)
+    for kind in COUNT_COLUMNS:
+        assert getattr(row, kind) == sum(e.kind == kind for e in res.events), kind
+
+
+def describe(res: JobResult) -> str:
+    r = res.row
+    return (f"status={r.status!r} termination={r.termination!r} DS={r.DS:.1f} RC={r.RC:.1f} IS={r.IS:.3f} "
+            f"t={r.sim_time_s:.2f}s events={[(e.kind, round(e.t, 2), e.actor_id) for e in res.events]}")
+
+
+# ---------------------------------------------------------------- 1. the expert
+
+
+def test_autopilot_completes_route_with_high_ds(suites, tmp_path: Path) -> None:
+    out = run_suite(RunRequest(str(suites.grid), policy="autopilot", route_ids=("turns",), workers=0, quiet=True,
+                               out=tmp_path / "out"))
+    with open(out / "routes.csv", newline="") as f:
+        header = next(csv.reader(f))
+    missing = [c for c in SPEC_ROUTE_COLUMNS if c not in header]
+    assert not missing, f"routes.csv lacks SPEC §8 columns {missing}"
+    assert header[: len(SPEC_ROUTE_COLUMNS)] == SPEC_ROUTE_COLUMNS, "SPEC §8 column order"
+    (row,) = read_route_rows(out / "routes.csv")
+    infractions = read_infractions(out / "infractions.csv") if (out / "infractions.csv").exists() else []
+    assert row.status == "Completed", row
+    assert row.termination == "completed"
+    assert row.RC == 100.0
+    assert row.DS >= 95.0, (row, infractions)
+    assert row.DS == pytest.approx(row.RC * row.IS, abs=1e-9)
+    outside = 1.0 if row.outside_route_lanes_m == 0.0 else None
+    assert outside is not None, f"the autopilot drove {row.outside_route_lanes_m} m outside its lanes"
+    assert row.IS == pytest.approx(math.prod(i.penalty for i in infractions), abs=1e-12)
+    for kind in COUNT_COLUMNS:
+        assert getattr(row, kind) == sum(i.kind == kind for i in infractions), kind
+    assert row.route_length_m == pytest.approx(resolve_route(load_suite(suites.grid),
+                                                             load_suite(suites.grid).routes[0]).length_m)
+    assert 200.0 < row.route_length_m < 400.0
+    assert row.ticks > 0 and row.sim_time_s > 0 and row.sumo_version and row.config_hash
+    for name in ("summary.csv", "simulation_results.json", "routes.xml"):
+        assert (out / name).is_file(), name
+
+
+# ---------------------------------------------------------------- 2. red light
+
+
+def test_red_light_runner_gets_exactly_one_red_light(suites) -> None:
+    res = run(suites.cross_tls, "through_red", SIGNAL_IGNORER)
+    row = res.row
+    assert row.red_light == 1, describe(res)
+    (event,) = [e for e in res.events if e.kind == "red_light"]
+    assert event.actor_id == "C"
+    assert math.hypot(event.x - 100.0, event.y - 0.0) < 15.0, "event at C's stop line"
+    assert row.status == "Completed", describe(res)
+    assert row.collisions_vehicle == row.collisions_pedestrian == row.collisions_layout == 0
+    assert row.IS == pytest.approx(PENALTY_TRAFFIC_LIGHT)
+    assert_score_consistent(res)
+
+
+# ---------------------------------------------------------------- 3. blocked
+
+
+def test_never_moving_policy_is_blocked_after_180s(suites) -> None:
+    res = run(suites.grid, "turns_empty", NEVER_MOVING)
+    row = res.row
+    assert row.termination == "vehicle_blocked", describe(res)
+    assert row.status == "Failed - Agent got blocked"
+    assert row.sim_time_s == pytest.approx(180.0, abs=1.0)
+    assert row.vehicle_blocked == 1 and row.route_timeout == 0 and row.route_dev == 0
+    assert row.RC < 5.0
+    assert_score_consistent(res)
+
+
+# ---------------------------------------------------------------- 4. route deviation
+
+
+def test_driving_straight_off_a_turning_route_deviates(suites) -> None:
+    res = run(suites.grid, "turns_empty", STRAIGHT_AHEAD)
+    row = res.row
+    assert row.termination == "route_deviation", describe(res)
+    assert row.status == "Failed - Agent deviated from the route"
+    assert row.route_dev == 1
+    # the route turns left at B0 (≈ 95 m): the ego leaves it there, 30 m later it has deviated
+    assert 20.0 < row.RC < 60.0, describe(res)
+    assert row.sim_time_s < 30.0
+
+
+# ---------------------------------------------------------------- 5. vehicle collision
+
+
+STOPPED_ID = "stopped_car"
+STOPPED_AHEAD_M = 40.0  # [m] ahead of the ego's front bumper, on its lane
+
+
+class WorldWithStoppedCar(World):
+    """A World that puts one standing SUMO car on the ego's lane 40 m ahead, after the ego."""
+
+    def insert_ego(self, route, controlled):  # type: ignore[no-untyped-def]
+        ego = super().insert_ego(route, controlled)
+        lane = self.sim.vehicle.getLaneID(EGO_ID)
+        pos = self.sim.vehicle.getLanePosition(EGO_ID) + STOPPED_AHEAD_M
+        self.sim.route.add("stopped_route", list(route.edges))
+        self.sim.vehicle.add(STOPPED_ID, "stopped_route", typeID="bg_car", departLane=lane.rsplit("_", 1)[1],
+                             departPos=f"{pos:.2f}", departSpeed="0")
+        self.sim.vehicle.setSpeedMode(STOPPED_ID, 0)
+        self.sim.vehicle.setSpeed(STOPPED_ID, 0.0)
+        self.scenario_vehicles.add(STOPPED_ID)
+        return ego
+
+
+def test_ramming_a_stopped_car_counts_one_vehicle_collision(suites) -> None:
+    res = run(suites.cross_stop, "main", SIGNAL_IGNORER, world_factory=WorldWithStoppedCar)
+    row = res.row
+    hits = [e for e in res.events if e.kind == "collisions_vehicle"]
+    assert [e.actor_id for e in hits] == [STOPPED_ID], describe(res)
+    assert 5.0 < hits[0].t < 15.0, "the contact happens ≈ 40 m after the start"
+    assert row.collisions_vehicle == 1
+    assert row.collisions_layout == 0 and row.collisions_pedestrian == 0
+    assert row.status == "Completed", describe(res)
+    assert row.IS == pytest.approx(PENALTY_COLLISION_VEHICLE)
+    assert_score_consistent(res)
+
+
+# ---------------------------------------------------------------- 6. stop sign
+
+
+def _stop_line_arc_m(suite_path: Path, route_id: str) -> float:
+    """Arc length [m] along the route at which it first enters the junction (the stop line)."""
+    suite = load_suite(suite_path)
+    route = resolve_route(suite, next(r for r in suite.routes if r.id == route_id))
+    first_internal = next(i for i, k in enumerate(route.lane_of_point) if route.lanes[k].startswith(":"))
+    return float(first_internal)  # 1 m points
+
+
+def test_stop_sign_runner_gets_stop_infraction(suites) -> None:
+    res = run(suites.cross_stop, "minor", SIGNAL_IGNORER, scoring="leaderboard-1.0")
+    assert res.row.stop_infraction == 1, describe(res)
+    assert res.row.red_light == 0
+    assert res.row.status == "Completed", describe(res)
+    assert res.row.IS == pytest.approx(PENALTY_STOP), "leaderboard-1.0 penalises a stop infraction"
+    assert_score_consistent(res, "leaderboard-1.0")
+
+    stop_at = _stop_line_arc_m(suites.cross_stop, "minor")
+    assert 80.0 < stop_at < 100.0
+    res = run(suites.cross_stop, "minor", STOP_THEN_GO, scoring="leaderboard-1.0", kwargs=(("stop_at_m", stop_at),))
+    assert res.row.stop_infraction == 0, describe(res)
+    assert res.row.status == "Completed", describe(res)
+    assert res.row.IS == 1.0 and res.row.DS == 100.0
+
+
+# ---------------------------------------------------------------- 7. determinism
+
+
+def test_same_seed_twice_gives_identical_metrics(suites, tmp_path: Path) -> None:
+    """In this process, then in a spawned worker process (another PYTHONHASHSEED): same metrics."""
+    first = run(suites.grid, "turns", "autopilot", seed=3).row
+    out = run_suite(RunRequest(str(suites.grid), policy="autopilot", mode="instant", seeds=(3,), route_ids=("turns",),
+                               workers=1, quiet=True, out=tmp_path / "out"))
+    (second,) = read_route_rows(out / "routes.csv")
+    a = {c: getattr(first, c) for c in METRIC_COLUMNS}
+    b = {c: getattr(second, c) for c in METRIC_COLUMNS}
+    assert a == b
+    assert first.ticks > 100
+
+
+# ---------------------------------------------------------------- 8. plug-in file outside the repo
+
+
+def _cli(*args: str, cwd: Path) -> subprocess.CompletedProcess[str]:
+    return subprocess.run([sys.executable, "-m", "harness", *args], cwd=cwd, capture_output=True, text=True,
+                          timeout=120)
+
+
+def test_plugin_from_file_outside_repo_loads(suites, tmp_path: Path) -> None:
+    elsewhere = tmp_path / "elsewhere"
+    elsewhere.mkdir()
+    plugin = elsewhere / "my_policy.py"
+    shutil.copy(PLUGINS / "signal_ignorer.py", plugin)
+    assert ROOT not in plugin.resolve().parents
+    out = tmp_path / "out"
+    res = _cli("run", "--routes", str(suites.cross_stop), "--route-ids", "main", "--policy", f"{plugin}:SignalIgnorer",
+               "--policy-arg", "speed=6", "--workers", "0", "--quiet", "--out", str(out), cwd=elsewhere)
+    assert res.returncode == 0, res.stderr
+    (row,) = read_route_rows(out / "routes.csv")
+    assert row.policy == f"{plugin}:SignalIgnorer"
+    assert row.status == "Completed", row
+    assert row.planner_ms_mean > 0
+
+
+# ---------------------------------------------------------------- 9. bad input
+
+
+def _bad_suite(tmp_path: Path, net: Path, route: dict, network: str | None = None) -> Path:
+    path = tmp_path / "bad.yaml"
+    doc = {"name": "bad", "network": network or str(net), "traffic": {"vehicles": 0, "pedestrians": 0},
+           "routes": [route]}
+    path.write_text(yaml.safe_dump(doc, sort_keys=False))
+    return path
+
+
+BAD_INPUTS = {  # case -> (route, network override, texts the message must contain besides the file)
+    "unknown_edge": ({"id": "r_unknown", "edges": ["WC", "NOPE"]}, None, ["r_unknown", "edges[1]", "NOPE"]),
+    "disconnected": ({"id": "r_gap", "edges": ["WC", "NC"]}, None, ["r_gap", "edges[1]", "'NC'"]),
+    "unknown_scenario": ({"id": "r_scn", "edges": ["WC", "CE"], "scenarios": [{"type": "teleport", "at": 10}]},
+                         None, ["r_scn", "scenarios[0].type", "teleport"]),
+    "unknown_key": ({"id": "r_key", "edges": ["WC", "CE"], "speed_limit": 3}, None, ["r_key", "speed_limit"]),
+    "missing_network": ({"id": "r_net", "edges": ["WC", "CE"]}, "no_such.net.xml", ["network", "no_such.net.xml"]),
+}
+
+
+@pytest.mark.parametrize("case", list(BAD_INPUTS))
+def test_bad_suite_inputs_exit_nonzero_with_clear_message(suites, tmp_path: Path, case: str) -> None:
+    route, network, needles = BAD_INPUTS[case]
+    path = _bad_suite(tmp_path, suites.cross_stop_net, route, network)
+    res = _cli("run", "--routes", str(path), "--policy", "autopilot", "--workers", "0", "--quiet",
+               "--out", str(tmp_path / "out"), cwd=tmp_path)
+    assert res.returncode == 2, (res.returncode, res.stderr)
+    assert "Traceback" not in res.stderr, res.stderr
+    assert str(path) in res.stderr, res.stderr
+    for needle in needles:
+        assert needle in res.stderr, (needle, res.stderr)
+    assert not (tmp_path / "out" / "routes.csv").exists()

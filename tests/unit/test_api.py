@@ -1,0 +1,140 @@
+"""Public Policy API: Plan validation, frozen Observation / RouteInfo (SPEC §4)."""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+import pytest
+
+import harness
+from harness.api import DEFAULT_HORIZON, Observation, Plan, PlanError, Policy, RouteInfo
+
+
+def _wps(t: int = DEFAULT_HORIZON, d: int = 2) -> np.ndarray:
+    w = np.zeros((t, d))  # [T, d]
+    w[:, 0] = 4.0 * np.arange(1, t + 1)
+    return w
+
+
+@pytest.mark.parametrize("d", [2, 3])
+def test_plan_accepts_t2_and_t3_and_casts_to_float32(d: int) -> None:
+    w = _wps(d=d)  # float64
+    plan = Plan(w)
+    assert plan.waypoints.dtype == np.float32
+    assert plan.waypoints.shape == (DEFAULT_HORIZON, d)
+    np.testing.assert_allclose(plan.waypoints, w)
+    assert plan.mode == "instant" and plan.think_score is None
+
+
+def test_plan_accepts_lists_ints_and_one_waypoint() -> None:
+    plan = Plan([[1, 0]], mode="thinking", think_score=0.7)
+    assert plan.waypoints.dtype == np.float32 and plan.waypoints.shape == (1, 2)
+    assert plan.mode == "thinking" and plan.think_score == pytest.approx(0.7)
+
+
+def test_plan_accepts_numpy_think_score() -> None:
+    assert Plan(_wps(), think_score=np.float32(0.25)).think_score == pytest.approx(0.25)
+
+
+@pytest.mark.parametrize("bad", [np.nan, np.inf, -np.inf])
+def test_non_finite_waypoints_are_a_plan_error(bad: float) -> None:
+    w = _wps()
+    w[3, 1] = bad
+    with pytest.raises(PlanError, match="NaN or inf"):
+        Plan(w)
+
+
+def test_waypoints_beyond_float32_range_are_a_plan_error() -> None:
+    # regression: finite float64 1e39 became inf in the float32 cast after the finiteness check
+    w = _wps()
+    w[0, 0] = 1e39
+    with pytest.raises(PlanError):
+        Plan(w)
+
+
+@pytest.mark.parametrize(
+    "w",
+    [
+        np.zeros(8),  # [T]
+        np.zeros((8, 4)),  # [T, 4]
+        np.zeros((8, 1)),  # [T, 1]
+        np.zeros((0, 2)),  # empty
+        np.zeros((2, 8, 2)),  # batched
+        np.zeros(()),  # scalar
+        [],
+    ],
+    ids=["T", "T4", "T1", "empty", "batched", "scalar", "empty-list"],
+)
+def test_wrong_shapes_are_a_plan_error(w: np.ndarray) -> None:
+    with pytest.raises(PlanError, match="shape"):
+        Plan(w)
+
+
+@pytest.mark.parametrize("w", [[["a", "b"]], np.full((8, 2), None), None])
+def test_non_numeric_waypoints_are_a_plan_error(w: object) -> None:
+    # regression: strings / objects raised a bare TypeError from np.isfinite
+    with pytest.raises(PlanError):
+        Plan(w)  # type: ignore[arg-type]
+
+
+@pytest.mark.parametrize("mode", ["auto", "Instant", "", None])
+def test_bad_mode_is_a_plan_error(mode: object) -> None:
+    with pytest.raises(PlanError, match="mode"):
+        Plan(_wps(), mode=mode)  # type: ignore[arg-type]
+
+
+@pytest.mark.parametrize("score", [float("nan"), float("inf"), -float("inf"), "0.5", [0.5]])
+def test_non_finite_or_non_numeric_think_score_is_a_plan_error(score: object) -> None:
+    with pytest.raises(PlanError, match="think_score"):
+        Plan(_wps(), think_score=score)  # type: ignore[arg-type]
+
+
+def test_plan_error_is_a_value_error_and_public() -> None:
+    assert issubclass(PlanError, ValueError)
+    assert harness.PlanError is PlanError and harness.Plan is Plan
+
+
+def test_plan_is_frozen() -> None:
+    plan = Plan(_wps())
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        plan.mode = "thinking"  # type: ignore[misc]
+
+
+def _obs() -> Observation:
+    return Observation(
+        bev=np.zeros((3, 8, 8), dtype=np.uint8),  # [C, H, W]
+        channels=("road", "route", "ego"),
+        speed=3.0,
+        target_point=np.array([20.0, 1.0], dtype=np.float32),  # [2]
+        command=0,
+        route_ahead=np.zeros((5, 2), dtype=np.float32),  # [M, 2]
+        t=1.5,
+    )
+
+
+def test_observation_is_frozen() -> None:
+    obs = _obs()
+    for name in ("bev", "speed", "target_point", "command", "route_ahead", "t", "channels"):
+        with pytest.raises(dataclasses.FrozenInstanceError):
+            setattr(obs, name, None)
+
+
+def test_route_info_is_frozen() -> None:
+    info = RouteInfo("r0", "tiny", np.zeros((3, 2), np.float32), np.zeros(3, np.int8), 2.0, seed=0)
+    for name in ("route_id", "suite", "points", "commands", "length_m", "seed"):
+        with pytest.raises(dataclasses.FrozenInstanceError):
+            setattr(info, name, None)
+
+
+def test_one_method_policy_satisfies_the_protocol() -> None:
+    class Still:
+        def reset(self, route: RouteInfo) -> None:
+            pass
+
+        def plan(self, obs: Observation) -> Plan:
+            return Plan(np.zeros((8, 2)))
+
+    assert isinstance(Still(), Policy)
+    assert not isinstance(object(), Policy)
+    assert isinstance(Still().plan(_obs()), Plan)
