@@ -20,6 +20,7 @@ from harness.report import STATUS_COMPLETED, TERMINATION_STATUS
 from harness.route import Route
 
 HISTORY_TICKS = 21  # snapshots kept for the BEV's -0.5 s / -1.0 s channels at 20 Hz
+FRAME_EVERY_PLANS = 2  # video frames keep every n-th plan (10 Hz planning -> 5 fps)
 TIME_LIMIT_MARGIN_S = 2.0  # [s] hard stop beyond the route timeout, should the criteria not end it
 
 
@@ -60,7 +61,7 @@ class EpisodeLog:
     plan_modes: list[str] = field(default_factory=list)
     planner_ms: list[float] = field(default_factory=list)
     snapshots: list[Snapshot] = field(default_factory=list)
-    frames: list[tuple[np.ndarray, Plan]] = field(default_factory=list)
+    frames: list[tuple[float, np.ndarray, Plan]] = field(default_factory=list)  # (t, bit-packed BEV, plan)
 
 
 def route_info(route: Route, suite: str, seed: int) -> RouteInfo:
@@ -115,8 +116,8 @@ def run_episode(world: WorldLike, policy: Policy, route: Route, criteria: Criter
                     log.planner_ms.append((time.perf_counter() - t0) * 1e3)
                     log.plan_modes.append(plan.mode)
                     plan_pose = ego
-                    if cfg.record_frames:
-                        log.frames.append((obs.bev, plan))
+                    if cfg.record_frames and len(log.planner_ms) % FRAME_EVERY_PLANS == 1:
+                        log.frames.append((snap.t, np.packbits(obs.bev > 0, axis=0), plan))
                 assert plan is not None and plan_pose is not None
                 waypoints = reproject_waypoints(plan.waypoints, plan_pose, ego)  # [T, 2|3] current ego frame
                 steer, accel = controller.step(waypoints, ego, cfg.step_length)

@@ -92,6 +92,7 @@ LEADERBOARD_LABELS: tuple[str, ...] = (
 )
 
 # leaderboard-1.0 route status strings (leaderboard_evaluator.py / statistics_manager.py)
+REPORT_FILE_MODE = 0o644
 STATUS_COMPLETED = "Completed"
 STATUS_FAILED = "Failed"
 STATUS_DEVIATED = "Failed - Agent deviated from the route"
@@ -408,6 +409,7 @@ def _write_atomic(path: PathLike, data: bytes) -> None:
             fh.write(data)
             fh.flush()
             os.fsync(fh.fileno())
+        os.chmod(tmp, REPORT_FILE_MODE)  # mkstemp creates 0600; reports are for everyone to read
         os.replace(tmp, p)
     except BaseException:
         if os.path.exists(tmp):

@@ -146,11 +146,13 @@ def _route(file: Path, raw: Any, index: int, base_traffic: TrafficSpec) -> Route
             raise SuiteError(file, "must be a non-empty list of edge ids", rid, "edges", edges_raw)
         edges = tuple(edges_raw)
     else:
-        ok = isinstance(wps_raw, list) and len(wps_raw) >= 2
-        ok = ok and all(isinstance(w, list) and len(w) == 2 and all(isinstance(c, (int, float)) for c in w) for w in wps_raw)
+        wps: list[Any] = wps_raw if isinstance(wps_raw, list) else []
+        ok = len(wps) >= 2 and all(
+            isinstance(w, list) and len(w) == 2 and all(isinstance(c, (int, float)) for c in w) for w in wps
+        )
         if not ok:
             raise SuiteError(file, "must be a list of ≥ 2 [x, y] pairs", rid, "waypoints", wps_raw)
-        waypoints = tuple((float(w[0]), float(w[1])) for w in wps_raw)
+        waypoints = tuple((float(w[0]), float(w[1])) for w in wps)
     scen_raw = raw.get("scenarios") or []
     if not isinstance(scen_raw, list):
         raise SuiteError(file, "must be a list", rid, "scenarios", scen_raw)

@@ -9,7 +9,6 @@ from __future__ import annotations
 
 import functools
 import warnings
-from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -48,7 +47,10 @@ def _edges_from_waypoints(net: Any, suite: Suite, spec: RouteSpec) -> list[str]:
     edges: list[str] = []
     snapped = []
     for i, (x, y) in enumerate(spec.waypoints):
-        cands = [(d, ln) for ln, d in net.getNeighboringLanes(x, y, 10.0, includeJunctions=False)
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")  # "rtree not available", again on every call
+            near = net.getNeighboringLanes(x, y, 10.0, includeJunctions=False)  # real lane shapes only
+        cands = [(d, ln) for ln, d in near
                  if _drivable(ln) and not ln.getID().startswith(":")]  # snap to normal edges, not junction lanes
         if not cands:
             raise SuiteError(suite.path, "no drivable lane within 10 m", spec.id, f"waypoints[{i}]", [x, y])
@@ -135,6 +137,7 @@ def resolve_route(suite: Suite, spec: RouteSpec) -> Route:
     conns = _pick_connections(edges) if len(edges) > 1 else []
     pieces: list[tuple[str, np.ndarray, int]] = []  # (lane id, shape [P, 2], command)
     for i, edge in enumerate(edges):
+        start: Any
         start = conns[i - 1].getToLane() if i > 0 else (conns[0].getFromLane() if conns else None)
         end = conns[i].getFromLane() if i < len(conns) else start
         if start is None:
@@ -157,7 +160,9 @@ def resolve_route(suite: Suite, spec: RouteSpec) -> Route:
 
 def _assemble(spec: RouteSpec, edge_ids: tuple[str, ...], pieces: list[tuple[str, np.ndarray, int]]) -> Route:
     lanes = tuple(p[0] for p in pieces)
-    raw_pts, raw_lane, raw_cmd = [], [], []
+    raw_pts: list[np.ndarray] = []  # float [P, 2] per piece
+    raw_lane: list[np.ndarray] = []  # int32 [P]
+    raw_cmd: list[np.ndarray] = []  # int8 [P]
     for k, (_lane, shape, cmd) in enumerate(pieces):
         pts = resample_polyline(shape, 0.25)
         if raw_pts and np.linalg.norm(raw_pts[-1][-1] - pts[0]) < 1e-6:

@@ -15,8 +15,8 @@ import numpy as np
 from harness.observation import RouteTracker
 from harness.records import Boxes, EgoState
 from harness.route import Route
-from harness.sumo.frames import front_from_centre, sumo_angle_from_yaw
 from harness.suite import ScenarioSpec
+from harness.sumo.frames import front_from_centre, sumo_angle_from_yaw
 
 if TYPE_CHECKING:
     from harness.sumo.world import World

@@ -7,9 +7,9 @@ converted here (see ``frames.py``); everything returned is in our frame and SI u
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from collections.abc import Sequence
 from typing import Any
 
 import numpy as np
@@ -34,6 +34,7 @@ SUMO_PED_WIDTH_M = 0.478  # [m]
 SUMO_SPEED_MODE_MOVED = 32  # SPEC §6 / NOTES: speed mode for an externally moved ego
 SUMO_LANE_CHANGE_MODE_OFF = 0
 SUMO_EGO_SPEED_FACTOR = 2.0  # lets the moved ego exceed the lane limit without SUMO clamping its speed
+SUMO_COLLISION_SLACK_M = 1.0  # [m] a SUMO-reported ego collision needs the two boxes' circles this close
 
 
 def _sumo_binary() -> str:
@@ -271,7 +272,7 @@ class World:
         collisions = []
         for c in sim.simulation.getCollisions():
             other = c.victim if c.collider == EGO_ID else (c.collider if c.victim == EGO_ID else "")
-            if other:
+            if other and self._may_touch_ego(ego, res.get(other)):
                 collisions.append((other, "pedestrian" if other in persons else "vehicle"))
         snap = Snapshot(
             t=self.time, ego=ego, ego_lane=lane, link_ahead=link,
@@ -288,6 +289,26 @@ class World:
         if hazard != self._autopilot_held:
             self.sim.vehicle.setSpeed(EGO_ID, 0.0 if hazard else -1.0)
             self._autopilot_held = hazard
+
+    def _may_touch_ego(self, ego: EgoState, r: dict[int, Any] | None) -> bool:
+        """False when SUMO reports an ego collision with an actor too far away to touch the ego.
+
+        After the moved ego is placed through a car on its lane, SUMO keeps that car as the
+        ego's leader (the lane's vehicle order is not updated by moveToXY), so with
+        ``--collision.action warn`` it reports the same "collision" every step until the ego
+        leaves the lane, tens of metres later. An actor outside the subscription radius (no
+        geometry here) is kept.
+        """
+        if r is None:
+            return True
+        c = self.sim.constants
+        length = r.get(c.VAR_LENGTH, SUMO_PED_LENGTH_M)
+        width = r.get(c.VAR_WIDTH, SUMO_PED_WIDTH_M)
+        yaw = yaw_from_sumo_angle(r[c.VAR_ANGLE])
+        fx, fy = r[c.VAR_POSITION]
+        x, y = centre_from_front(fx, fy, yaw, length)
+        reach = 0.5 * (math.hypot(ego.length, ego.width) + math.hypot(length, width)) + SUMO_COLLISION_SLACK_M
+        return math.hypot(x - ego.x, y - ego.y) <= reach
 
     def _obstacles(self, items: list[tuple[str, dict[int, Any]]]) -> Boxes:
         boxes = self._boxes(items)

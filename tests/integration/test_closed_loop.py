@@ -89,13 +89,12 @@ def test_autopilot_completes_route_with_high_ds(suites, tmp_path: Path) -> None:
     assert row.RC == 100.0
     assert row.DS >= 95.0, (row, infractions)
     assert row.DS == pytest.approx(row.RC * row.IS, abs=1e-9)
-    outside = 1.0 if row.outside_route_lanes_m == 0.0 else None
-    assert outside is not None, f"the autopilot drove {row.outside_route_lanes_m} m outside its lanes"
+    assert row.outside_route_lanes_m == 0.0, "the autopilot drove outside its lanes (IS would get a factor)"
     assert row.IS == pytest.approx(math.prod(i.penalty for i in infractions), abs=1e-12)
     for kind in COUNT_COLUMNS:
         assert getattr(row, kind) == sum(i.kind == kind for i in infractions), kind
-    assert row.route_length_m == pytest.approx(resolve_route(load_suite(suites.grid),
-                                                             load_suite(suites.grid).routes[0]).length_m)
+    suite = load_suite(suites.grid)
+    assert row.route_length_m == pytest.approx(resolve_route(suite, suite.routes[0]).length_m)
     assert 200.0 < row.route_length_m < 400.0
     assert row.ticks > 0 and row.sim_time_s > 0 and row.sumo_version and row.config_hash
     for name in ("summary.csv", "simulation_results.json", "routes.xml"):

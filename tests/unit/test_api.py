@@ -28,13 +28,14 @@ def test_plan_accepts_t2_and_t3_and_casts_to_float32(d: int) -> None:
 
 
 def test_plan_accepts_lists_ints_and_one_waypoint() -> None:
-    plan = Plan([[1, 0]], mode="thinking", think_score=0.7)
+    plan = Plan([[1, 0]], mode="thinking", think_score=0.7)  # type: ignore[arg-type]
     assert plan.waypoints.dtype == np.float32 and plan.waypoints.shape == (1, 2)
     assert plan.mode == "thinking" and plan.think_score == pytest.approx(0.7)
 
 
 def test_plan_accepts_numpy_think_score() -> None:
-    assert Plan(_wps(), think_score=np.float32(0.25)).think_score == pytest.approx(0.25)
+    score: float = np.float32(0.25)  # type: ignore[assignment]
+    assert Plan(_wps(), think_score=score).think_score == pytest.approx(0.25)
 
 
 @pytest.mark.parametrize("bad", [np.nan, np.inf, -np.inf])
