@@ -65,6 +65,14 @@ def build_parser() -> argparse.ArgumentParser:
     n.add_argument("--src", type=Path, default=None)
     n.add_argument("--out", type=Path, default=None)
 
+    c = sub.add_parser("collect", help="run the autopilot on training suites, store object-level episode logs")
+    c.add_argument("--routes", default="", help="comma-separated suites (default: every bundled train_*.yaml)")
+    c.add_argument("--seeds", type=_seeds, default=[0, 1, 2])
+    c.add_argument("--out", type=Path, default=Path("data/expert"))
+    c.add_argument("--workers", type=int, default=None)
+    c.add_argument("--every", type=int, default=10, help="[ticks] snapshot spacing stored (10 = 0.5 s)")
+    c.add_argument("--quiet", action="store_true")
+
     bench = sub.add_parser("bench", help="benchmark the harness tick cost")
     bench.add_argument("--routes", default="", help="suite (default: a generated grid)")
     bench.add_argument("--ticks", type=int, default=2000)
@@ -96,6 +104,10 @@ def main(argv: Sequence[str] | None = None) -> int:
             for path in out:
                 print(path)
             return 0
+        if args.command == "collect":
+            from harness.collect import collect_command
+
+            return collect_command(args)
         if args.command == "bench":
             from harness.bench import bench_command
 

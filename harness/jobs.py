@@ -38,6 +38,8 @@ class RouteJob:
     policy_kwargs: tuple[tuple[str, Any], ...] = ()
     record_frames: bool = False
     keep_snapshots: bool = False
+    collect_dir: str = ""  # when set: write the episode's snapshots (every collect_every ticks) there
+    collect_every: int = 10  # [ticks] 10 = 0.5 s at 20 Hz
 
     @property
     def key(self) -> tuple[str, int, str, str]:
@@ -110,7 +112,8 @@ def execute_job(job: RouteJob, world_factory: Any = None) -> JobResult:
     spec = next(r for r in suite.routes if r.id == job.route_id)
     route = _route(job.suite_path, job.route_id)
     smap, renderer = _map_and_renderer(str(suite.network), str(suite.poly) if suite.poly else None)
-    cfg = EpisodeConfig(suite.step_length, suite.plan_every, job.keep_snapshots, job.record_frames)
+    cfg = EpisodeConfig(suite.step_length, suite.plan_every, job.keep_snapshots or bool(job.collect_dir),
+                        job.record_frames)
     info = route_info(route, suite.name, job.seed)
     criteria = Criteria(route, smap)
     sumo_version = ""
@@ -134,8 +137,21 @@ def execute_job(job: RouteJob, world_factory: Any = None) -> JobResult:
                         PROFILES[job.scoring])
     row = make_row(job, suite, route, log, score, sumo_version)
     penalties = [event_penalty(e.kind, job.scoring) for e in log.events]
+    if job.collect_dir:
+        _save_collected(job, suite, log, row)
     keep = job.record_frames or job.keep_snapshots
     return JobResult(row, list(log.events), penalties, log if keep else None, route.points)
+
+
+def _save_collected(job: RouteJob, suite: Suite, log: EpisodeLog, row: RouteRow) -> None:
+    from harness.episode_io import save_episode
+
+    meta = {"suite": suite.name, "suite_path": str(suite.path), "route_id": job.route_id, "seed": job.seed,
+            "policy": job.policy, "step_length": suite.step_length, "sample_every_ticks": job.collect_every,
+            "status": row.status, "DS": row.DS, "RC": row.RC, "harness_version": harness_version()}
+    path = Path(job.collect_dir) / f"{job.route_id}_seed{job.seed}.npz"
+    save_episode(path, log.snapshots[:: job.collect_every], meta)
+    log.snapshots.clear()
 
 
 def make_row(job: RouteJob, suite: Suite, route: Route, log: EpisodeLog, score: RouteScore, sumo_version: str) -> RouteRow:

@@ -15,6 +15,9 @@ def waypoints_along(route_ahead: np.ndarray, speed: float, horizon: int = HORIZO
     pts = np.asarray(route_ahead, dtype=np.float64)  # [M, 2]
     if len(pts) < 2:
         return np.zeros((horizon, 2), dtype=np.float32)
+    # beyond the route's end, go straight on (so the ego drives past the end instead of stopping short)
+    d = pts[-1] - pts[-2]
+    pts = np.vstack([pts, pts[-1] + d / max(float(np.linalg.norm(d)), 1e-9) * speed * 0.5 * horizon])
     s = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(pts, axis=0), axis=1))])  # [M]
     s0 = s[int(np.argmin(np.linalg.norm(pts, axis=1)))]  # arc length at the point nearest the ego
     targets = s0 + speed * 0.5 * np.arange(1, horizon + 1)  # [T]

@@ -186,10 +186,13 @@ def test_constant_velocity_starts_from_the_route_point_nearest_the_ego() -> None
     np.testing.assert_allclose(w[:, 0], 4.0 * np.arange(1, HORIZON + 1), atol=1e-4)
 
 
-def test_constant_velocity_stops_at_the_end_of_a_short_route() -> None:
+def test_constant_velocity_drives_straight_on_past_the_end_of_a_short_route() -> None:
+    # the policy ignores everything, the route's end included: it keeps 8 m/s straight on,
+    # so it can reach the completion point instead of stopping short of it
     ahead = np.stack([np.arange(10.0), np.zeros(10)], axis=1)  # 9 m left
     w = waypoints_along(ahead, SPEED_MPS)
-    np.testing.assert_allclose(w[:, 0], [4.0, 8.0, 9.0, 9.0, 9.0, 9.0, 9.0, 9.0], atol=1e-4)
+    np.testing.assert_allclose(w[:, 0], [4.0, 8.0, 12.0, 16.0, 20.0, 24.0, 28.0, 32.0], atol=1e-4)
+    np.testing.assert_allclose(w[:, 1], 0.0, atol=1e-6)
 
 
 @pytest.mark.parametrize("n", [0, 1])

@@ -1,0 +1,61 @@
+"""`futurex-sumo collect`: run the autopilot on training suites and store object-level episode logs."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from harness.jobs import JobResult, RouteJob
+from harness.runner import run_jobs
+from harness.suite import BUNDLED_SUITES_DIR, load_suite, resolve_suite_path
+from harness.sumo.routing import resolve_route
+
+DEFAULT_OUT = Path("data/expert")
+
+
+def default_training_suites() -> list[str]:
+    return [str(p) for p in sorted(BUNDLED_SUITES_DIR.glob("train_*.yaml"))]
+
+
+def collect(suites: list[str], seeds: list[int], out: Path, workers: int, every: int, quiet: bool = False) -> list[Path]:
+    """Run every (suite, route, seed) with the autopilot; one .npz per episode under out/<suite>/."""
+    jobs = []
+    for name in suites:
+        suite = load_suite(name)
+        for spec in suite.routes:
+            resolve_route(suite, spec)  # fail early on bad input
+        for seed in seeds:
+            for spec in suite.routes:
+                jobs.append(RouteJob(str(resolve_suite_path(name)), spec.id, seed, "autopilot", "auto", "longest6",
+                                     collect_dir=str(out / suite.name), collect_every=every))
+    todo = [j for j in jobs if not (Path(j.collect_dir) / f"{j.route_id}_seed{j.seed}.npz").is_file()]
+    from tqdm import tqdm
+
+    bar = None if quiet else tqdm(total=len(jobs), initial=len(jobs) - len(todo), desc="collect", unit="episode",
+                                  file=sys.stderr)
+    failed: list[str] = []
+
+    def on_result(job: RouteJob, res: JobResult) -> None:
+        if not res.row.status.startswith("Completed"):
+            failed.append(f"{job.route_id} seed {job.seed}: {res.row.status}")
+        if bar is not None:
+            bar.update(1)
+
+    run_jobs(todo, workers, on_result, {})
+    if bar is not None:
+        bar.close()
+    for line in failed:
+        print(f"note: episode did not complete (kept, labels are still the expert's): {line}", file=sys.stderr)
+    return sorted(out.glob("*/*.npz"))
+
+
+def collect_command(args: argparse.Namespace) -> int:
+    from harness.cli import _default_workers
+
+    suites = [s for s in args.routes.split(",") if s] if args.routes else default_training_suites()
+    paths = collect(suites, args.seeds, args.out, _default_workers() if args.workers is None else args.workers,
+                    args.every, args.quiet)
+    size = sum(p.stat().st_size for p in paths)
+    print(f"{len(paths)} episodes, {size / 1e6:.1f} MB under {args.out}")
+    return 0
