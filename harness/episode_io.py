@@ -41,13 +41,14 @@ def _pack_boxes(snaps: Sequence[Snapshot], kind: str) -> dict[str, np.ndarray]:
     }
 
 
-def save_episode(path: Path, snaps: Sequence[Snapshot], meta: dict[str, Any]) -> Path:
-    """Write snapshots [F] and a JSON-able meta dict to ``path`` (.npz)."""
+def save_episode(path: Path, snaps: Sequence[Snapshot], meta: dict[str, Any],
+                 extra: dict[str, np.ndarray] | None = None) -> Path:
+    """Write snapshots [F], a JSON-able meta dict and extra arrays (e.g. the route) to ``path`` (.npz)."""
     path.parent.mkdir(parents=True, exist_ok=True)
     ego = np.array([[s.ego.x, s.ego.y, s.ego.yaw, s.ego.speed] for s in snaps], dtype=np.float64)  # [F, 4]
     links = [s.link_ahead for s in snaps]
     tls_ids = sorted({k for s in snaps for k in s.tls_states})
-    arrays: dict[str, np.ndarray] = {
+    arrays: dict[str, Any] = {  # name -> ndarray
         "t": np.array([s.t for s in snaps], dtype=np.float64),  # [F] [s]
         "ego": ego,
         "ego_lane": np.array([s.ego_lane for s in snaps], dtype=np.str_),
@@ -64,6 +65,8 @@ def save_episode(path: Path, snaps: Sequence[Snapshot], meta: dict[str, Any]) ->
     }
     for kind in _BOX_KINDS:
         arrays |= _pack_boxes(snaps, kind)
+    for key, value in (extra or {}).items():
+        arrays[f"extra_{key}"] = np.asarray(value)
     tmp = path.with_name(path.name + ".tmp.npz")
     np.savez_compressed(tmp, **arrays)
     tmp.replace(path)
@@ -84,6 +87,12 @@ def _unpack_boxes(data: Any, kind: str) -> list[Boxes]:
         out.append(Boxes(tuple(str(i) for i in ids[a:b]), cols["xy"][a:b].reshape(-1, 2), cols["yaw"][a:b],
                          cols["length"][a:b], cols["width"][a:b], cols["speed"][a:b]))
     return out
+
+
+def load_extra(path: Path) -> dict[str, np.ndarray]:
+    """The extra arrays save_episode stored (e.g. route_points, route_commands)."""
+    with np.load(path, allow_pickle=False) as data:
+        return {k[len("extra_"):]: data[k] for k in data.files if k.startswith("extra_")}
 
 
 def load_episode(path: Path) -> tuple[list[Snapshot], dict[str, Any]]:

@@ -138,19 +138,20 @@ def execute_job(job: RouteJob, world_factory: Any = None) -> JobResult:
     row = make_row(job, suite, route, log, score, sumo_version)
     penalties = [event_penalty(e.kind, job.scoring) for e in log.events]
     if job.collect_dir:
-        _save_collected(job, suite, log, row)
+        _save_collected(job, suite, route, log, row)
     keep = job.record_frames or job.keep_snapshots
     return JobResult(row, list(log.events), penalties, log if keep else None, route.points)
 
 
-def _save_collected(job: RouteJob, suite: Suite, log: EpisodeLog, row: RouteRow) -> None:
+def _save_collected(job: RouteJob, suite: Suite, route: Route, log: EpisodeLog, row: RouteRow) -> None:
     from harness.episode_io import save_episode
 
     meta = {"suite": suite.name, "suite_path": str(suite.path), "route_id": job.route_id, "seed": job.seed,
             "policy": job.policy, "step_length": suite.step_length, "sample_every_ticks": job.collect_every,
             "status": row.status, "DS": row.DS, "RC": row.RC, "harness_version": harness_version()}
     path = Path(job.collect_dir) / f"{job.route_id}_seed{job.seed}.npz"
-    save_episode(path, log.snapshots[:: job.collect_every], meta)
+    extra = {"route_points": route.points, "route_commands": route.commands}  # [M, 2] [m], int8 [M]
+    save_episode(path, log.snapshots[:: job.collect_every], meta, extra)
     log.snapshots.clear()
 
 

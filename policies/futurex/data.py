@@ -1,0 +1,168 @@
+"""Training data for FutureX / LTF from collected expert episodes (SPEC §10, issue 4).
+
+Each episode (``futurex-sumo collect``) holds object-level snapshots every 0.5 s. A frame f
+gives one sample when frames f−2 … f+T exist:
+- input: the BEV rendered by the harness's own renderer (history f−1, f−2 = −0.5 s, −1.0 s),
+  speed, target point and command exactly as the harness computes them at evaluation;
+- label: the expert's next T poses at 0.5 s (x, y, heading) in the ego frame of f;
+- latent targets: the inputs at f + k·N (k = 1..K, N = T/K), encoded by the model itself.
+Augmentation against covariate shift: a second copy of each frame's input rendered from a
+laterally shifted / rotated ego pose, with its labels and target point re-expressed in that
+shifted frame (the expert's future stays where it was, so the label steers back to it).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass, replace
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from harness.bev import CHANNELS, BevRenderer, BevSpec
+from harness.episode_io import load_episode, load_extra
+from harness.geometry import world_to_ego, wrap_angle
+from harness.observation import RouteTracker
+from harness.records import EgoState, Snapshot
+from harness.route import Route
+from harness.suite import load_suite
+from harness.sumo.netmap import load_static_map
+
+HISTORY_FRAMES = 2  # frames before f needed for the −0.5 s / −1.0 s channels
+AUG_LATERAL_M = 1.0  # [m] max lateral shift of the augmented copy
+AUG_YAW_RAD = math.radians(10.0)  # [rad] max rotation of the augmented copy
+
+
+@dataclass(frozen=True)
+class DataConfig:
+    root: Path  # collected episodes: root/<suite>/<route>_seed<s>.npz
+    horizon: int = 8  # T labels at 0.5 s
+    augment: bool = True  # add the shifted/rotated copy of every frame
+    val_fraction: float = 0.15  # routes held out for validation (split by route, not by frame)
+    seed: int = 0
+
+
+@dataclass
+class FrameInputs:
+    """Everything the model sees at one frame (one copy: clean or augmented)."""
+
+    bev: np.ndarray  # uint8 [N, C/8·, H, W] bit-packed along channels
+    speed: np.ndarray  # float32 [N] [m/s]
+    target_point: np.ndarray  # float32 [N, 2] ego frame [m]
+    command: np.ndarray  # int64 [N]
+
+
+@dataclass
+class DatasetArrays:
+    clean: FrameInputs  # per frame of every episode
+    aug: FrameInputs | None  # per frame, augmented copy (None without augmentation)
+    labels_clean: np.ndarray  # float32 [N, T, 3] expert future in the clean ego frame
+    labels_aug: np.ndarray | None  # float32 [N, T, 3] in the augmented frame
+    valid: np.ndarray  # bool [N]: frame f has history and T future frames
+    episode: np.ndarray  # int32 [N] episode index of each frame
+    route_key: list[str]  # per episode "suite/route_id"
+    channels: int
+
+
+def _route_from(points: np.ndarray, commands: np.ndarray, route_id: str) -> Route:
+    n = len(points)
+    return Route(route_id, 0, (), (), points.astype(np.float64), commands.astype(np.int8), np.zeros(n, np.int32))
+
+
+def _future_labels(egos: Sequence[EgoState], f: int, frame: EgoState, horizon: int) -> np.ndarray:
+    """float32 [T, 3] poses f+1..f+T in ``frame`` (x forward, y left [m], heading [rad])."""
+    fut = egos[f + 1:f + 1 + horizon]
+    xy = world_to_ego(np.array([[e.x, e.y] for e in fut]), frame.x, frame.y, frame.yaw)  # [T, 2]
+    hd = np.array([wrap_angle(e.yaw - frame.yaw) for e in fut])  # [T]
+    return np.concatenate([xy, hd[:, None]], axis=1).astype(np.float32)
+
+
+def _shifted(ego: EgoState, rng: np.random.Generator) -> EgoState:
+    dy = float(rng.uniform(-AUG_LATERAL_M, AUG_LATERAL_M))
+    dyaw = float(rng.uniform(-AUG_YAW_RAD, AUG_YAW_RAD))
+    return replace(ego, x=ego.x - dy * math.sin(ego.yaw), y=ego.y + dy * math.cos(ego.yaw),
+                   yaw=wrap_angle(ego.yaw + dyaw))
+
+
+def _episode_arrays(path: Path, renderer_for: dict[str, BevRenderer], cfg: DataConfig,
+                    rng: np.random.Generator) -> tuple[dict[str, np.ndarray], str]:
+    snaps, meta = load_episode(path)
+    extra = load_extra(path)
+    suite_path = meta["suite_path"]
+    if suite_path not in renderer_for:
+        suite = load_suite(suite_path)
+        renderer_for[suite_path] = BevRenderer(load_static_map(suite.network, suite.poly), BevSpec())
+    renderer = renderer_for[suite_path]
+    route = _route_from(extra["route_points"], extra["route_commands"], meta["route_id"])
+    tracker = RouteTracker(route)
+    egos = [s.ego for s in snaps]
+    n, T = len(snaps), cfg.horizon
+    out: dict[str, list[Any]] = {k: [] for k in ("bev", "speed", "tp", "cmd", "lab", "bev_a", "tp_a", "lab_a")}
+    valid = np.zeros(n, dtype=bool)
+    for f, snap in enumerate(snaps):
+        tracker.update(snap.ego)
+        history = snaps[max(0, f - HISTORY_FRAMES):f]
+        ahead = tracker.route_ahead_world()
+        copies: list[tuple[str, Snapshot]] = [("", snap)]
+        if cfg.augment:
+            copies.append(("_a", replace(snap, ego=_shifted(snap.ego, rng))))
+        for suffix, s in copies:
+            bev = renderer.render(s, ahead, history)  # uint8 [C, H, W]
+            out["bev" + suffix].append(np.packbits(bev > 0, axis=0))
+            out["tp" + suffix].append(tracker.target_point(s.ego))
+            lab = _future_labels(egos, f, s.ego, T) if f + T < n else np.zeros((T, 3), np.float32)
+            out["lab" + suffix].append(lab)
+        out["speed"].append(np.float32(snap.ego.speed))
+        out["cmd"].append(np.int64(tracker.command()))
+        valid[f] = f >= HISTORY_FRAMES and f + T < n
+    arrays = {k: np.stack(v) for k, v in out.items() if v}
+    arrays["valid"] = valid
+    return arrays, f"{meta['suite']}/{meta['route_id']}"
+
+
+def build_arrays(cfg: DataConfig, episodes: Sequence[Path] | None = None, progress: bool = True) -> DatasetArrays:
+    """Render every collected frame once (plus its augmented copy)."""
+    paths = list(episodes) if episodes is not None else sorted(cfg.root.glob("*/*.npz"))
+    if not paths:
+        raise FileNotFoundError(f"no collected episodes under {cfg.root} (run `futurex-sumo collect` first)")
+    rng = np.random.default_rng(cfg.seed)
+    renderers: dict[str, BevRenderer] = {}
+    parts, keys, ep_idx = [], [], []
+    it: Iterable[Path] = paths
+    if progress:
+        from tqdm import tqdm
+
+        it = tqdm(paths, desc="render dataset", unit="episode")
+    for i, p in enumerate(it):
+        arrays, key = _episode_arrays(p, renderers, cfg, rng)
+        parts.append(arrays)
+        keys.append(key)
+        ep_idx.append(np.full(len(arrays["valid"]), i, dtype=np.int32))
+
+    def cat(k: str) -> np.ndarray:
+        return np.concatenate([a[k] for a in parts])
+
+    clean = FrameInputs(cat("bev"), cat("speed"), cat("tp"), cat("cmd"))
+    aug = FrameInputs(cat("bev_a"), cat("speed"), cat("tp_a"), cat("cmd")) if cfg.augment else None
+    return DatasetArrays(clean, aug, cat("lab"), cat("lab_a") if cfg.augment else None, cat("valid"),
+                         np.concatenate(ep_idx), keys, channels=len(CHANNELS))
+
+
+def split_by_route(data: DatasetArrays, val_fraction: float, seed: int) -> tuple[np.ndarray, np.ndarray]:
+    """Frame indices (valid only) of train / validation, split by route (all seeds of a route together)."""
+    routes = sorted(set(data.route_key))
+    rng = np.random.default_rng(seed)
+    n_val = max(1, int(round(val_fraction * len(routes)))) if len(routes) > 1 else 0
+    val_routes = set(rng.permutation(routes)[:n_val].tolist())
+    ep_is_val = np.array([k in val_routes for k in data.route_key])
+    frame_val = ep_is_val[data.episode]
+    idx = np.arange(len(data.valid))
+    return idx[data.valid & ~frame_val], idx[data.valid & frame_val]
+
+
+def unpack_bev(packed: np.ndarray, channels: int) -> np.ndarray:
+    """uint8 [..., ceil(C/8), H, W] bit-packed -> uint8 [..., C, H, W] in {0, 255}."""
+    axis = packed.ndim - 3
+    return (np.unpackbits(packed, axis=axis, count=channels) * 255).astype(np.uint8)
