@@ -73,6 +73,17 @@ def build_parser() -> argparse.ArgumentParser:
     c.add_argument("--every", type=int, default=10, help="[ticks] snapshot spacing stored (10 = 0.5 s)")
     c.add_argument("--quiet", action="store_true")
 
+    t = sub.add_parser("train", help="train FutureX or the ltf baseline on collected episodes")
+    t.add_argument("--config", type=Path, default=None, help="train config YAML (policies/futurex/configs/*.yaml)")
+    t.add_argument("--kind", choices=["futurex", "ltf"], default=None)
+    t.add_argument("--name", default=None, help="checkpoint name (futurex_k2, ltf, ...)")
+    t.add_argument("--k", type=int, choices=[2, 4], default=None, help="CoT segments K")
+    t.add_argument("--epochs", type=int, default=None)
+    t.add_argument("--max-minutes", dest="max_minutes", type=float, default=None)
+    t.add_argument("--data-root", dest="data_root", default=None)
+    t.add_argument("--device", default=None, help="cpu (default) or cuda")
+    t.add_argument("--seed", type=int, default=None)
+
     bench = sub.add_parser("bench", help="benchmark the harness tick cost")
     bench.add_argument("--routes", default="", help="suite (default: a generated grid)")
     bench.add_argument("--ticks", type=int, default=2000)
@@ -108,6 +119,10 @@ def main(argv: Sequence[str] | None = None) -> int:
             from harness.collect import collect_command
 
             return collect_command(args)
+        if args.command == "train":
+            from policies.futurex.train import train_command
+
+            return train_command(args)
         if args.command == "bench":
             from harness.bench import bench_command
 

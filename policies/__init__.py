@@ -28,9 +28,23 @@ def _constant_velocity() -> Any:
     return ConstantVelocityPolicy
 
 
+def _futurex() -> Any:
+    from policies.futurex.policy import FutureXPolicy
+
+    return FutureXPolicy
+
+
+def _ltf() -> Any:
+    from policies.futurex.policy import LTFPolicy
+
+    return LTFPolicy
+
+
 BUILTINS: dict[str, Callable[[], Any]] = {
     "autopilot": _autopilot,
     "constant-velocity": _constant_velocity,
+    "futurex": _futurex,
+    "ltf": _ltf,
 }
 
 

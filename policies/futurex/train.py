@@ -1,0 +1,262 @@
+"""`futurex-sumo train`: train FutureX (or the ltf baseline) on collected expert episodes.
+
+Seeded; writes checkpoints (state dict + JSON manifest), a CSV of losses and validation
+metrics per epoch and a PNG of the curves. CPU by default; ``device: cuda`` where there is one.
+"""
+
+from __future__ import annotations
+
+import csv
+import dataclasses
+import hashlib
+import sys
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import torch
+import yaml
+
+from policies.futurex.data import DataConfig, DatasetArrays, build_arrays, split_by_route, unpack_bev
+from policies.futurex.losses import futurex_loss, ltf_loss, traj_l1
+from policies.futurex.model import FutureX, FutureXConfig
+from policies.futurex.policy import save_checkpoint
+
+
+@dataclass(frozen=True)
+class TrainConfig:
+    name: str = "futurex_k2"  # checkpoint file stem
+    kind: str = "futurex"  # "futurex" | "ltf"
+    data_root: str = "data/expert"  # collected episodes
+    out_dir: str = "results/training"  # logs, curves, checkpoints per epoch
+    weights_dir: str = "policies/futurex/weights"  # the shipped checkpoint is copied here
+    model: dict[str, Any] = field(default_factory=dict)  # FutureXConfig overrides
+    epochs: int = 10
+    max_minutes: float = 60.0  # [min] wall-clock budget; training stops after the epoch that passes it
+    batch_size: int = 64
+    lr: float = 1e-4  # Adam (SPEC §10)
+    weight_decay: float = 0.0
+    augment_share: float = 0.5  # probability a sample uses its shifted/rotated copy
+    val_fraction: float = 0.15
+    threads: int = 2  # torch intra-op threads
+    device: str = "cpu"
+    seed: int = 0
+    max_val_samples: int = 3000
+
+    def __post_init__(self) -> None:
+        if self.kind not in ("futurex", "ltf"):
+            raise ValueError(f"train config field 'kind' must be 'futurex' or 'ltf', got {self.kind!r}")
+        if self.batch_size < 1 or self.epochs < 1:
+            raise ValueError("train config fields 'batch_size' and 'epochs' must be >= 1")
+
+
+def load_train_config(path: Path | None, overrides: dict[str, Any] | None = None) -> TrainConfig:
+    raw: dict[str, Any] = {}
+    if path is not None:
+        loaded = yaml.safe_load(path.read_text()) or {}
+        if not isinstance(loaded, dict):
+            raise ValueError(f"{path}: a train config must be a mapping")
+        raw = loaded
+    raw |= overrides or {}
+    known = {f.name for f in dataclasses.fields(TrainConfig)}
+    for key in raw:
+        if key not in known:
+            raise ValueError(f"{path}: unknown train config field {key!r}; known: {sorted(known)}")
+    return TrainConfig(**raw)
+
+
+def _cached_arrays(cfg: TrainConfig) -> DatasetArrays:
+    """Render the dataset once per set of episodes (cached as .npz beside the episodes)."""
+    root = Path(cfg.data_root)
+    paths = sorted(root.glob("*/*.npz"))
+    if not paths:
+        raise FileNotFoundError(f"no collected episodes under {root}: run `futurex-sumo collect` first")
+    key = hashlib.sha256("\n".join(f"{p}:{p.stat().st_size}" for p in paths).encode()).hexdigest()[:12]
+    cache = root / f"dataset_{key}.npz"
+    if cache.is_file():
+        with np.load(cache, allow_pickle=False) as d:
+            from policies.futurex.data import FrameInputs
+
+            return DatasetArrays(
+                FrameInputs(d["bev"], d["speed"], d["tp"], d["cmd"]),
+                FrameInputs(d["bev_a"], d["speed"], d["tp_a"], d["cmd"]),
+                d["lab"], d["lab_a"], d["valid"], d["episode"], [str(k) for k in d["route_key"]], int(d["channels"]))
+    data = build_arrays(DataConfig(root, augment=True, seed=cfg.seed), paths)
+    assert data.aug is not None and data.labels_aug is not None
+    np.savez(cache, bev=data.clean.bev, speed=data.clean.speed, tp=data.clean.target_point, cmd=data.clean.command,
+             bev_a=data.aug.bev, tp_a=data.aug.target_point, lab=data.labels_clean, lab_a=data.labels_aug,
+             valid=data.valid, episode=data.episode, route_key=np.array(data.route_key), channels=data.channels)
+    return data
+
+
+class Batcher:
+    """Index batches -> tensors (inputs, labels, latent-target inputs at f + k·N)."""
+
+    def __init__(self, data: DatasetArrays, seg_len: int, segments: int, device: torch.device):
+        self.d, self.seg_len, self.segments, self.device = data, seg_len, segments, device
+
+    def _inputs(self, idx: np.ndarray, aug: np.ndarray | None) -> tuple[torch.Tensor, ...]:
+        d = self.d
+        assert d.aug is not None
+        use_aug = aug if aug is not None else np.zeros(len(idx), bool)
+        packed = np.where(use_aug[:, None, None, None], d.aug.bev[idx], d.clean.bev[idx])  # [B, C/8, H, W]
+        tp = np.where(use_aug[:, None], d.aug.target_point[idx], d.clean.target_point[idx])  # [B, 2]
+        bev = torch.from_numpy(unpack_bev(packed, d.channels))  # uint8 [B, C, H, W]
+        return (bev.to(self.device), torch.from_numpy(d.clean.speed[idx]).to(self.device),
+                torch.from_numpy(tp.astype(np.float32)).to(self.device),
+                torch.from_numpy(d.clean.command[idx].astype(np.int64)).to(self.device))
+
+    def batch(self, idx: np.ndarray, aug: np.ndarray | None) -> dict[str, Any]:
+        d = self.d
+        assert d.labels_aug is not None
+        use_aug = aug if aug is not None else np.zeros(len(idx), bool)
+        labels = np.where(use_aug[:, None, None], d.labels_aug[idx], d.labels_clean[idx])  # [B, T, 3]
+        future = [self._inputs(idx + (k + 1) * self.seg_len, None) for k in range(self.segments)]
+        return {"x": self._inputs(idx, use_aug), "w_gt": torch.from_numpy(labels).to(self.device), "future": future}
+
+
+def _val_metrics(model: FutureX, batcher: Batcher, idx: np.ndarray, cfg: TrainConfig) -> dict[str, float]:
+    model.eval()
+    sums: dict[str, float] = {}
+    n = 0
+    with torch.no_grad():
+        for a in range(0, len(idx), cfg.batch_size):
+            b = batcher.batch(idx[a:a + cfg.batch_size], None)
+            mode = "thinking" if model.cfg.world_model else "instant"
+            out = model(*b["x"], mode=mode)
+            gt = b["w_gt"]
+            parts: dict[str, torch.Tensor] = {
+                "val_l1_w": traj_l1(out.w, gt),
+                "val_ade_w": (out.w[..., :2] - gt[..., :2]).norm(dim=-1).mean(-1),
+                "val_fde_w": (out.w[:, -1, :2] - gt[:, -1, :2]).norm(dim=-1),
+            }
+            if out.w_ref is not None and out.d is not None:
+                e_init, e_ref = parts["val_l1_w"], traj_l1(out.w_ref, gt)
+                g = ((e_init - e_ref) / (e_init + 1e-6) > 0.25).float()
+                parts |= {
+                    "val_l1_wref": e_ref,
+                    "val_ade_wref": (out.w_ref[..., :2] - gt[..., :2]).norm(dim=-1).mean(-1),
+                    "val_fde_wref": (out.w_ref[:, -1, :2] - gt[:, -1, :2]).norm(dim=-1),
+                    "val_switch_acc": ((out.d > 0.5).float() == g).float(),
+                    "val_think_share": (out.d > 0.5).float(),
+                    "val_g_share": g,
+                }
+            for k, v in parts.items():
+                sums[k] = sums.get(k, 0.0) + float(v.sum())
+            n += len(gt)
+    model.train()
+    return {k: v / max(n, 1) for k, v in sums.items()}
+
+
+def _plot(csv_path: Path, png_path: Path) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    import pandas as pd
+
+    df = pd.read_csv(csv_path)
+    cols = [c for c in df.columns if c not in ("epoch", "minutes", "samples")]
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4))
+    for c in cols:
+        ax = axes[1] if c.startswith("val_") else axes[0]
+        if c in ("val_switch_acc", "val_think_share", "val_g_share", "think_ratio"):
+            continue
+        ax.plot(df["epoch"], df[c], marker="o", label=c)
+    axes[0].set_title("training losses")
+    axes[1].set_title("validation L1 / ADE / FDE [m]")
+    for ax in axes:
+        ax.set_xlabel("epoch")
+        ax.legend(fontsize=7)
+        ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(png_path, dpi=110)
+    plt.close(fig)
+
+
+def train(cfg: TrainConfig) -> Path:
+    """Train, checkpoint every epoch, ship the last epoch to weights_dir; returns the shipped .pt."""
+    torch.manual_seed(cfg.seed)
+    rng = np.random.default_rng(cfg.seed)
+    torch.set_num_threads(cfg.threads)
+    device = torch.device(cfg.device)
+    data = _cached_arrays(cfg)
+    model_cfg = FutureXConfig.from_dict(cfg.model | {"world_model": cfg.kind == "futurex"})
+    model = FutureX(model_cfg).to(device)
+    train_idx, val_idx = split_by_route(data, cfg.val_fraction, cfg.seed)
+    val_idx = val_idx[:: max(1, len(val_idx) // cfg.max_val_samples)]
+    batcher = Batcher(data, model_cfg.seg_len, model_cfg.segments, device)
+    opt = torch.optim.Adam(model.parameters(), lr=cfg.lr, weight_decay=cfg.weight_decay)
+    out_dir = Path(cfg.out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    csv_path, png_path = out_dir / f"{cfg.name}_losses.csv", out_dir / f"{cfg.name}_curves.png"
+    print(f"{cfg.name}: {len(train_idx)} train / {len(val_idx)} val samples, "
+          f"{sum(p.numel() for p in model.parameters())} parameters", file=sys.stderr)
+    t0 = time.perf_counter()
+    rows: list[dict[str, float]] = []
+    from tqdm import tqdm
+
+    for epoch in range(1, cfg.epochs + 1):
+        perm = rng.permutation(train_idx)
+        sums: dict[str, float] = {}
+        steps = 0
+        bar = tqdm(range(0, len(perm) - cfg.batch_size + 1, cfg.batch_size), desc=f"epoch {epoch}", file=sys.stderr,
+                   unit="batch", mininterval=5)
+        for a in bar:
+            idx = perm[a:a + cfg.batch_size]
+            b = batcher.batch(idx, rng.random(len(idx)) < cfg.augment_share)
+            if cfg.kind == "futurex":
+                with torch.no_grad():
+                    z_targets = [model.encode(*f) for f in b["future"]]  # K × [B, L, C], detached
+                out = model(*b["x"], mode="thinking")
+                loss, parts = futurex_loss(out, b["w_gt"], z_targets)
+            else:
+                out = model(*b["x"], mode="instant")
+                loss, parts = ltf_loss(out, b["w_gt"])
+            opt.zero_grad(set_to_none=True)
+            loss.backward()
+            torch.nn.utils.clip_grad_norm_(model.parameters(), 5.0)
+            opt.step()
+            for k, v in parts.items():
+                sums[k] = sums.get(k, 0.0) + v
+            steps += 1
+            if steps % 20 == 0:
+                bar.set_postfix(loss=f"{sums['total'] / steps:.3f}")
+        minutes = (time.perf_counter() - t0) / 60.0
+        row = {"epoch": epoch, "minutes": round(minutes, 2), "samples": steps * cfg.batch_size}
+        row |= {k: v / max(steps, 1) for k, v in sums.items()}
+        row |= _val_metrics(model, batcher, val_idx, cfg)
+        rows.append(row)
+        with csv_path.open("w", newline="") as f:
+            w = csv.DictWriter(f, fieldnames=list(rows[-1]))
+            w.writeheader()
+            w.writerows(rows)
+        _plot(csv_path, png_path)
+        manifest = {"training_data": {"root": cfg.data_root, "episodes": len(data.route_key),
+                                      "train_samples": int(len(train_idx)), "val_samples": int(len(val_idx))},
+                    "epochs": epoch, "train_config": dataclasses.asdict(cfg)}
+        save_checkpoint(out_dir / f"{cfg.name}_epoch{epoch}.pt", model, model_cfg, manifest)
+        print(f"epoch {epoch}: " + ", ".join(f"{k}={v:.4g}" for k, v in row.items() if isinstance(v, float)),
+              file=sys.stderr)
+        if minutes > cfg.max_minutes:
+            break
+    shipped = Path(cfg.weights_dir) / f"{cfg.name}.pt"
+    shipped.parent.mkdir(parents=True, exist_ok=True)
+    save_checkpoint(shipped, model, model_cfg, manifest)
+    return shipped
+
+
+def train_command(args: Any) -> int:
+    overrides: dict[str, Any] = {}
+    for key in ("kind", "name", "epochs", "max_minutes", "data_root", "device", "seed"):
+        v = getattr(args, key, None)
+        if v is not None:
+            overrides[key] = v
+    cfg = load_train_config(args.config, overrides)
+    if getattr(args, "k", None):
+        cfg = dataclasses.replace(cfg, model=cfg.model | {"segments": int(args.k)})
+    path = train(cfg)
+    print(f"shipped {path}")
+    return 0
