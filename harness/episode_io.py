@@ -89,6 +89,12 @@ def _unpack_boxes(data: Any, kind: str) -> list[Boxes]:
     return out
 
 
+def load_meta(path: Path) -> dict[str, Any]:
+    """Only the meta dict of an episode file."""
+    with np.load(path, allow_pickle=False) as data:
+        return dict(json.loads(str(data["meta"])))
+
+
 def load_extra(path: Path) -> dict[str, np.ndarray]:
     """The extra arrays save_episode stored (e.g. route_points, route_commands)."""
     with np.load(path, allow_pickle=False) as data:

@@ -22,7 +22,7 @@ from typing import Any
 import numpy as np
 
 from harness.bev import CHANNELS, BevRenderer, BevSpec
-from harness.episode_io import load_episode, load_extra
+from harness.episode_io import load_episode, load_extra, load_meta
 from harness.geometry import world_to_ego, wrap_angle
 from harness.observation import RouteTracker
 from harness.records import EgoState, Snapshot
@@ -41,6 +41,7 @@ class DataConfig:
     horizon: int = 8  # T labels at 0.5 s
     augment: bool = True  # add the shifted/rotated copy of every frame
     val_fraction: float = 0.15  # routes held out for validation (split by route, not by frame)
+    only_completed: bool = True  # skip expert episodes that did not complete
     seed: int = 0
 
 
@@ -125,6 +126,8 @@ def _episode_arrays(path: Path, renderer_for: dict[str, BevRenderer], cfg: DataC
 def build_arrays(cfg: DataConfig, episodes: Sequence[Path] | None = None, progress: bool = True) -> DatasetArrays:
     """Render every collected frame once (plus its augmented copy)."""
     paths = list(episodes) if episodes is not None else sorted(cfg.root.glob("*/*.npz"))
+    if cfg.only_completed:  # a deviated or blocked expert run may hold a SUMO teleport: no labels from it
+        paths = [p for p in paths if str(load_meta(p).get("status", "")).startswith("Completed")]
     if not paths:
         raise FileNotFoundError(f"no collected episodes under {cfg.root} (run `futurex-sumo collect` first)")
     rng = np.random.default_rng(cfg.seed)

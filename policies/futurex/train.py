@@ -19,7 +19,8 @@ import numpy as np
 import torch
 import yaml
 
-from policies.futurex.data import DataConfig, DatasetArrays, build_arrays, split_by_route, unpack_bev
+from harness.episode_io import load_meta
+from policies.futurex.data import DataConfig, DatasetArrays, FrameInputs, build_arrays, split_by_route, unpack_bev
 from policies.futurex.losses import futurex_loss, ltf_loss, traj_l1
 from policies.futurex.model import FutureX, FutureXConfig
 from policies.futurex.policy import save_checkpoint
@@ -70,15 +71,13 @@ def load_train_config(path: Path | None, overrides: dict[str, Any] | None = None
 def _cached_arrays(cfg: TrainConfig) -> DatasetArrays:
     """Render the dataset once per set of episodes (cached as .npz beside the episodes)."""
     root = Path(cfg.data_root)
-    paths = sorted(root.glob("*/*.npz"))
+    paths = [p for p in sorted(root.glob("*/*.npz")) if str(load_meta(p).get("status", "")).startswith("Completed")]
     if not paths:
         raise FileNotFoundError(f"no collected episodes under {root}: run `futurex-sumo collect` first")
     key = hashlib.sha256("\n".join(f"{p}:{p.stat().st_size}" for p in paths).encode()).hexdigest()[:12]
     cache = root / f"dataset_{key}.npz"
     if cache.is_file():
         with np.load(cache, allow_pickle=False) as d:
-            from policies.futurex.data import FrameInputs
-
             return DatasetArrays(
                 FrameInputs(d["bev"], d["speed"], d["tp"], d["cmd"]),
                 FrameInputs(d["bev_a"], d["speed"], d["tp_a"], d["cmd"]),
