@@ -52,6 +52,14 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--scoring", default="longest6", choices=["longest6", "leaderboard-1.0"])
     r.add_argument("--video", action="store_true", help="write a BEV GIF per route")
     r.add_argument("--quiet", action="store_true", help="no progress bar")
+    r.add_argument("--backend", default="local", choices=["local", "ray"],
+                   help="local worker processes (default) or one Ray task per route run (pip install 'futurex-sumo[ray]')")
+    r.add_argument("--ray-address", default=None, metavar="ADDR",
+                   help="Ray cluster to join (auto, host:6379, ray://host:10001); default: start a local Ray")
+    r.add_argument("--planner-timeout", type=float, default=1.0, metavar="S",
+                   help="[s] per plan() call; a slower planner fails its route (default 1.0)")
+    r.add_argument("--in-process-planner", action="store_true",
+                   help="run the policy inside the route's process (no planner process, no timeout, no isolation)")
 
     b = sub.add_parser("bev", help="write a BEV PNG of a route at a given time, for a person to look at")
     b.add_argument("--routes", required=True)

@@ -40,6 +40,9 @@ class RouteJob:
     keep_snapshots: bool = False
     collect_dir: str = ""  # when set: write the episode's snapshots (every collect_every ticks) there
     collect_every: int = 10  # [ticks] 10 = 0.5 s at 20 Hz
+    planner_process: bool = False  # run the policy in its own process (harness.planner.RemotePolicy)
+    planner_timeout_s: float = 1.0  # [s] per plan() call, planner process only (SPEC §9)
+    planner_stats_csv: str = ""  # when set (planner process): append this run's planner timing there
 
     @property
     def key(self) -> tuple[str, int, str, str]:
@@ -92,7 +95,24 @@ def _policy(job: RouteJob) -> Any:
     kwargs = dict(job.policy_kwargs)
     if job.mode and _accepts_mode(job.policy):
         kwargs.setdefault("mode", job.mode)
+    if job.planner_process:
+        from harness.planner import RemotePolicy
+
+        return RemotePolicy(job.policy, kwargs, timeout_s=job.planner_timeout_s)
     return make_policy(job.policy, kwargs)
+
+
+def _close_policy(job: RouteJob, policy: Any) -> None:
+    """Close the policy (a planner process: after appending its timing to planner_stats.csv)."""
+    from harness.planner import RemotePolicy, append_planner_stats
+
+    try:
+        if isinstance(policy, RemotePolicy) and job.planner_stats_csv:
+            append_planner_stats(job.planner_stats_csv, job.route_id, job.seed, policy.stats())
+    finally:
+        close = getattr(policy, "close", None)
+        if callable(close):
+            close()
 
 
 def _accepts_mode(policy: str) -> bool:
@@ -130,9 +150,7 @@ def execute_job(job: RouteJob, world_factory: Any = None) -> JobResult:
             log = run_episode(world, policy, route, criteria, renderer, cfg, info)
         finally:
             world.close()
-            close = getattr(policy, "close", None)
-            if callable(close):
-                close()
+            _close_policy(job, policy)
     score = score_route(log.events, log.route_completion, log.outside_m, log.metres_completed, route.length_m,
                         PROFILES[job.scoring])
     row = make_row(job, suite, route, log, score, sumo_version)

@@ -5,11 +5,14 @@ from __future__ import annotations
 import argparse
 import math
 import sys
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 from harness.jobs import JobResult, RouteJob
 from harness.report import (
+    RouteRow,
     group_infractions,
     read_infractions,
     read_route_rows,
@@ -17,7 +20,8 @@ from harness.report import (
     write_simulation_results,
     write_summary,
 )
-from harness.runner import now_stamp, pending_jobs, run_jobs, write_result
+from harness.route import Route
+from harness.runner import BackendError, check_backend, now_stamp, pending_jobs, run_jobs, write_result
 from harness.suite import Suite, SuiteError, load_suite
 from harness.sumo.routing import resolve_route
 
@@ -36,6 +40,10 @@ class RunRequest:
     video: bool = False
     policy_kwargs: tuple[tuple[str, object], ...] = ()
     quiet: bool = False
+    backend: str = "local"  # "local" (worker processes) | "ray" (one Ray task per route run)
+    ray_address: str | None = None  # Ray cluster to join; None = a local Ray instance
+    planner_timeout_s: float = 1.0  # [s] per plan() call (SPEC §9), planner process only
+    in_process_planner: bool = False  # run the policy inside the route's process (no timeout, no isolation)
 
 
 def _select(suite: Suite, ids: tuple[str, ...]) -> list[str]:
@@ -53,7 +61,13 @@ def run_suite(req: RunRequest) -> Path:
     routes = {spec.id: resolve_route(suite, spec) for spec in suite.routes if spec.id in ids}  # fail early
     from policies import make_policy
 
+    check_backend(req.backend)
+    if req.ray_address and req.backend != "ray":
+        raise BackendError(f"--ray-address {req.ray_address!r} needs --backend ray")
+    if not req.planner_timeout_s > 0:
+        raise BackendError(f"--planner-timeout must be > 0 seconds, got {req.planner_timeout_s}")
     probe = make_policy(req.policy, dict(req.policy_kwargs) | ({"mode": req.mode} if req.policy == "futurex" else {}))
+    planner_process = not req.in_process_planner and not getattr(probe, "privileged", False)
     close = getattr(probe, "close", None)
     if callable(close):
         close()
@@ -61,7 +75,10 @@ def run_suite(req: RunRequest) -> Path:
     out.mkdir(parents=True, exist_ok=True)
     write_routes_xml(out / "routes.xml", suite.name,
                      [(routes[i].index, [(float(x), float(y)) for x, y in routes[i].points[::50]]) for i in ids])
-    jobs = [RouteJob(str(suite.path), rid, seed, req.policy, req.mode, req.scoring, req.policy_kwargs, req.video)
+    stats_csv = str((out / "planner_stats.csv").resolve()) if planner_process else ""
+    jobs = [RouteJob(str(suite.path), rid, seed, req.policy, req.mode, req.scoring, req.policy_kwargs, req.video,
+                     planner_process=planner_process, planner_timeout_s=req.planner_timeout_s,
+                     planner_stats_csv=stats_csv)
             for seed in req.seeds for rid in ids]
     todo = pending_jobs(jobs, out, req.resume)
     meta = {j.key: (suite.name, routes[j.route_id].length_m, routes[j.route_id].index) for j in jobs}
@@ -75,6 +92,8 @@ def run_suite(req: RunRequest) -> Path:
             from harness.video import write_route_gif
 
             write_route_gif(out / "videos" / f"{job.route_id}_seed{job.seed}.gif", res.log)
+        _route_map(out, suite, routes[job.route_id], job.seed, res.row, res.events,
+                   res.log.ego_track if res.log is not None else None)  # the track is only kept with --video
         ds.append(res.row.DS)
         sim_wall[0] += res.row.sim_time_s
         sim_wall[1] += res.row.wall_time_s
@@ -82,14 +101,31 @@ def run_suite(req: RunRequest) -> Path:
             bar.set_postfix(DS=f"{sum(ds) / len(ds):.1f}", sim_wall=f"{sim_wall[0] / max(sim_wall[1], 1e-9):.1f}x")
             bar.update(1)
 
-    run_jobs(todo, req.workers, on_result, meta)
+    run_jobs(todo, req.workers, on_result, meta, backend=req.backend, ray_address=req.ray_address)
     if bar is not None:
         bar.close()
     rows = read_route_rows(out / "routes.csv")
     write_summary(out / "summary.csv", rows)
     infractions = group_infractions(read_infractions(out / "infractions.csv")) if (out / "infractions.csv").is_file() else {}
     write_simulation_results(out / "simulation_results.json", rows, infractions, suite.name, len(jobs))
+    from harness.plots import route_map_path, summary_png
+
+    for row in rows:  # a resumed run: maps its killed predecessor had no time to draw
+        if row.route_id in routes and not route_map_path(out, row.route_id, row.seed).exists():
+            _route_map(out, suite, routes[row.route_id], row.seed, row, infractions.get((row.route_id, row.seed), []))
+    summary_png(out, rows)
     return out
+
+
+def _route_map(out: Path, suite: Suite, route: Route, seed: int, row: RouteRow, infractions: Sequence[Any],
+               track: Any = None) -> None:
+    """routes/<route_id>_seed<s>.png; a figure that cannot be drawn costs a warning, never the row."""
+    from harness.plots import route_map_png
+
+    try:
+        route_map_png(out, suite, route, infractions, seed=seed, track=track, row=row)
+    except Exception as exc:  # noqa: BLE001 - the row is written already; the figure is optional
+        print(f"futurex-sumo: warning: route map for {route.id} seed {seed} failed: {exc}", file=sys.stderr)
 
 
 def _progress(total: int, done: int, quiet: bool):  # type: ignore[no-untyped-def]
@@ -108,12 +144,14 @@ def run_command(args: argparse.Namespace) -> int:
         route_ids=tuple(r for r in args.route_ids.split(",") if r), workers=_default_workers() if args.workers is None else args.workers,
         out=args.out, resume=args.resume, scoring=args.scoring, video=args.video,
         policy_kwargs=tuple(args.policy_arg), quiet=args.quiet,
+        backend=args.backend, ray_address=args.ray_address, planner_timeout_s=args.planner_timeout,
+        in_process_planner=args.in_process_planner,
     )
     from policies import PolicyLoadError
 
     try:
         out = run_suite(req)
-    except PolicyLoadError as exc:
+    except (PolicyLoadError, BackendError) as exc:
         print(f"futurex-sumo: error: {exc}", file=sys.stderr)
         return 2
     _print_summary(out)
@@ -128,4 +166,4 @@ def _print_summary(out: Path) -> None:
     if rows:
         mean = sum(r.DS for r in rows) / len(rows)
         print(f"mean DS {mean:.1f} over {len(rows)} route runs" + ("" if math.isfinite(mean) else ""))
-    print(f"reports: {out}/routes.csv summary.csv infractions.csv simulation_results.json")
+    print(f"reports: {out}/routes.csv summary.csv summary.png infractions.csv simulation_results.json routes/")

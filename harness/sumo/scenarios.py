@@ -32,7 +32,12 @@ PED_MAX_AHEAD_M = 55.0  # [m] cap on the spawn distance ahead
 PED_LANE_HALF_WIDTH_M = 1.75  # [m]
 PED_START_OFFSET_M = 4.5  # [m] lateral start offset right of the route centreline
 PARKED_LATERAL_M = 2.3  # [m] parked car centre right of the lane centre (protrudes into the lane)
-RUNNER_SPEED = 12.0  # [m/s]
+RUNNER_SPEED = 12.0  # [m/s] red-light runner / crossing car speed (capped by the lane's limit)
+RUNNER_RED_MARGIN_S = 1.0  # [s] the runner's light stays red this long after it reaches the stop line
+SPAWN_WAIT_S = 0.5  # [s] a crossing car not inserted by then is removed and tried again ...
+SPAWN_TRIES = 3  # ... at most this often
+CLEAR_BEHIND_M = 10.0  # [m] background cars from this far behind the insertion point to the stop line are removed
+INSERT_STOP_MARGIN_M = 1.0  # [m] a crossing car is inserted at least its braking distance + this before the line
 CONTROL_LOSS_S = 1.0  # [s] duration of the steering noise
 CONTROL_LOSS_AMPLITUDE = 0.12  # [rad]
 TRIGGER_LEAD_M = {  # [m] how far before ``at`` each scenario arms
@@ -59,9 +64,11 @@ class ScenarioDirector:
         self.static_boxes: list[tuple[str, float, float, float, float, float]] = []  # (id, x, y, yaw, l, w)
         self._n = 0
         self._noise_window: tuple[float, float] | None = None
+        self._added_now: set[str] = set()  # actor ids added during the current update
 
     # -------------------------------------------------------------- public
     def update(self, t: float, ego: EgoState) -> None:
+        self._added_now.clear()
         self.tracker.update(ego)
         s = float(self.tracker.index)  # [m] route progress (1 m points)
         while self.waiting and s >= self.waiting[0].at - TRIGGER_LEAD_M[self.waiting[0].type]:
@@ -91,7 +98,9 @@ class ScenarioDirector:
     # -------------------------------------------------------------- helpers
     def _new_id(self, kind: str) -> str:
         self._n += 1
-        return f"scn_{kind}_{self._n}"
+        vid = f"scn_{kind}_{self._n}"
+        self._added_now.add(vid)
+        return vid
 
     def _point(self, s: float) -> tuple[float, float, float]:
         """Route point and heading at route distance s [m]."""
@@ -115,7 +124,7 @@ class ScenarioDirector:
         if not edges:
             return ""
         self.sim.route.add(f"r_{vid}", edges)
-        self.sim.vehicle.add(vid, f"r_{vid}", typeID="bg_car", departSpeed="0")
+        self.sim.vehicle.add(vid, f"r_{vid}", typeID="bg_car", departSpeed=f"{max(speed, 0.0):.2f}")
         fx, fy = front_from_centre(x, y, yaw, 4.5)
         self.sim.vehicle.moveToXY(vid, "", -1, fx, fy, sumo_angle_from_yaw(yaw), keepRoute=1)
         self.sim.vehicle.setSpeed(vid, max(speed, 0.0))
@@ -123,6 +132,15 @@ class ScenarioDirector:
         return vid
 
     def _alive(self, vid: str) -> bool:
+        """The vehicle is in the network or still waiting for its insertion.
+
+        A vehicle added in this update is in neither getIDList() nor getPendingVehicles()
+        before the next simulation step, hence ``_added_now``.
+        """
+        return bool(vid) and (vid in self._added_now or vid in self.sim.vehicle.getIDList()
+                              or vid in self.sim.simulation.getPendingVehicles())
+
+    def _driving(self, vid: str) -> bool:
         return bool(vid) and vid in self.sim.vehicle.getIDList()
 
     # -------------------------------------------------------------- lead_brake (S2)
@@ -139,10 +157,14 @@ class ScenarioDirector:
             act.state = "done"
             return
         v = self.sim.vehicle
+        if not self._driving(act.actor):
+            return
         if act.state == "start" and t - act.t0 >= LEAD_BRAKE_AFTER_S:
             v.setDecel(act.actor, LEAD_BRAKE_DECEL)
             v.setEmergencyDecel(act.actor, LEAD_BRAKE_DECEL + 1.0)
-            v.slowDown(act.actor, 0.0, max(v.getSpeed(act.actor) / LEAD_BRAKE_DECEL, 0.05))
+            # setSpeed(0) brakes at the vehicle's decel and holds it (slowDown would release it
+            # again once stopped, after v / decel seconds, instead of LEAD_BRAKE_HOLD_S)
+            v.setSpeed(act.actor, 0.0)
             act.state, act.data["t_brake"] = "braking", t
         elif act.state == "braking" and t - act.data["t_brake"] >= LEAD_BRAKE_HOLD_S:
             v.setSpeed(act.actor, -1.0)
@@ -191,9 +213,34 @@ class ScenarioDirector:
     def _start_parked_obstacle(self, act: _Active, ego: EgoState) -> None:
         x, y, yaw = self._point(act.spec.at)
         nx, ny = math.sin(yaw), -math.cos(yaw)
-        self.static_boxes.append((self._new_id("parked"), x + PARKED_LATERAL_M * nx, y + PARKED_LATERAL_M * ny,
-                                  yaw, 4.5, 1.9))
+        lateral = PARKED_LATERAL_M + self._kerb_lane_offset(act.spec.at, x, y, nx, ny)
+        self.static_boxes.append((self._new_id("parked"), x + lateral * nx, y + lateral * ny, yaw, 4.5, 1.9))
         act.state = "done"
+
+    def _kerb_lane_offset(self, s: float, x: float, y: float, nx: float, ny: float) -> float:
+        """[m] how far right of the route point the centre of the edge's rightmost vehicle lane lies.
+
+        0 where the route runs on that lane's centreline. Where the route runs in an inner
+        lane, or changes lanes along the edge (``resolve_route`` blends the two lane shapes,
+        so its points lie between the lanes), the car parks at the kerb, not across the
+        outer lane to the route's right (where SUMO's autopilot, driving the outer lane,
+        waited behind it until SUMO teleported it: a route deviation).
+        """
+        from shapely.geometry import LineString, Point
+
+        lane = self.route.lanes[self.route.lane_of_point[int(np.clip(round(s), 0, len(self.route.points) - 1))]]
+        if lane.startswith(":"):
+            return 0.0
+        edge = lane.rsplit("_", 1)[0]
+        for i in range(self.sim.edge.getLaneNumber(edge)):
+            cand = f"{edge}_{i}"
+            allowed = self.sim.lane.getAllowed(cand)
+            if allowed and "passenger" not in allowed:
+                continue
+            line = LineString(self.sim.lane.getShape(cand))
+            p = line.interpolate(line.project(Point(x, y)))
+            return max(0.0, (p.x - x) * nx + (p.y - y) * ny)
+        return 0.0
 
     # -------------------------------------------------------------- red_light_runner (S7–9)
     def _start_red_light_runner(self, act: _Active, ego: EgoState) -> None:
@@ -220,51 +267,187 @@ class ScenarioDirector:
                 return lane, float(i)
         return None
 
+    def _route_vias(self, via: str) -> list[str]:
+        """The route's internal lanes at the junction of ``via`` (a left turn may have two)."""
+        k = self.route.lanes.index(via)
+        out = []
+        while k < len(self.route.lanes) and self.route.lanes[k].startswith(":"):
+            out.append(self.route.lanes[k])
+            k += 1
+        return out
+
     def _crossing_step(self, act: _Active, ego: EgoState, ignore_rules: bool) -> None:
-        """Spawn a crossing car on a foe approach so that it reaches the junction with the ego."""
+        """Spawn a crossing car on a foe approach so that it reaches the junction with the ego.
+
+        The red-light runner goes on a foe approach whose signal is red now and stays red
+        until it has crossed (a path crossing the route's if there is one, else any red
+        approach of the junction: at a T-junction nothing crosses a right turn off the main
+        road). While there is none (the ego waits at its own red light and the crossing road
+        has green), it waits for the lights to change.
+        """
         j = act.data.get("junction")
         if j is None:
             act.state = "done"
             return
         via, s_entry = j
         dist = s_entry - self.tracker.index  # [m] ego to junction
-        if act.state == "start":
-            eta = dist / max(ego.speed, 3.0)  # [s]
-            if eta > 3.5:
-                return
-            foe = self._foe_lane(via)
-            if foe is None:
+        if act.state == "spawned":  # added last step(s): inserted, or give the try up and retry
+            if self._driving(act.actor):
                 act.state = "done"
-                return
-            lane, to_edge = foe
-            length = self.sim.lane.getLength(lane)
-            pos = max(length - RUNNER_SPEED * eta, 0.5)
-            vid = self._new_id("runner" if ignore_rules else "cross")
-            edge = lane.rsplit("_", 1)[0]
-            try:
-                self.sim.route.add(f"r_{vid}", [edge, to_edge])
-                self.sim.vehicle.add(vid, f"r_{vid}", typeID="bg_car", departLane=lane.rsplit("_", 1)[1],
-                                     departPos=f"{pos:.2f}", departSpeed=f"{RUNNER_SPEED:.2f}")
-            except self.sim.TraCIException:
-                act.state = "done"
-                return
+            elif self.world.time - act.data["t_spawn"] > SPAWN_WAIT_S:
+                try:
+                    self.sim.vehicle.remove(act.actor)
+                except self.sim.TraCIException:
+                    pass
+                self.world.scenario_vehicles.discard(act.actor)
+                act.actor = ""
+                act.state = "start" if act.data.get("tries", 0) < SPAWN_TRIES else "done"
+            return
+        if act.state != "start":
+            return
+        if dist < 0.0:  # the ego is already in the junction: too late
+            act.state = "done"
+            return
+        eta = dist / max(ego.speed, 3.0)  # [s]
+        if eta > 3.5:
+            return
+        foes = self._foe_lanes(via, any_path=ignore_rules)
+        if not foes:
+            act.state = "done"
+            return
+        spawn = []
+        for k, (lane, to_edge, foe_via) in enumerate(foes):
+            speed, pos = self._approach(lane, eta)
             if ignore_rules:
-                self.sim.vehicle.setSpeedMode(vid, 0b00110)  # ignore lights and right of way
-                self.sim.vehicle.setSpeed(vid, RUNNER_SPEED)
-            self.world.scenario_vehicles.add(vid)
-            act.actor, act.state = vid, "done"
+                travel = (self.sim.lane.getLength(lane) - pos) / max(speed, 1.0) + RUNNER_RED_MARGIN_S
+                if not self._red_for(foe_via, travel):
+                    continue
+            # an approach without a queue in the way first (else the queue is cleared)
+            spawn.append((bool(self._blocking(lane, pos)), k, lane, to_edge, speed, pos))
+        if not spawn:
+            return  # red-light runner: wait for a red on a crossing approach
+        _busy, _k, lane, to_edge, speed, pos = min(spawn)
+        for bg in self._blocking(lane, pos):  # waiting at the red / the stop sign: not for the scenario car
+            self.sim.vehicle.remove(bg)
+            self.world.traffic.vehicles.discard(bg)
+        vid = self._new_id("runner" if ignore_rules else "cross")
+        edge = lane.rsplit("_", 1)[0]
+        try:
+            self.sim.route.add(f"r_{vid}", [edge, to_edge])
+            self.sim.vehicle.add(vid, f"r_{vid}", typeID="bg_car", departLane=lane.rsplit("_", 1)[1],
+                                 departPos=f"{pos:.2f}", departSpeed=f"{speed:.2f}")
+        except self.sim.TraCIException:
+            act.state = "done"
+            return
+        if ignore_rules:
+            self.sim.vehicle.setSpeedMode(vid, 0b00110)  # ignore lights and right of way
+            self.sim.vehicle.setSpeed(vid, speed)
+        self.world.scenario_vehicles.add(vid)
+        act.actor, act.state = vid, "spawned"
+        act.data["t_spawn"], act.data["tries"] = self.world.time, act.data.get("tries", 0) + 1
 
-    def _foe_lane(self, via: str) -> tuple[str, str] | None:
-        """An incoming lane and its straight exit whose path crosses ``via``."""
+    def _blocking(self, lane: str, pos: float) -> list[str]:
+        """Background vehicles on ``lane`` at or ahead of ``pos`` - CLEAR_BEHIND_M (where the car is inserted)."""
+        v = self.sim.vehicle
+        return [b for b in self.sim.lane.getLastStepVehicleIDs(lane)
+                if b in self.world.traffic.vehicles and v.getLanePosition(b) >= pos - CLEAR_BEHIND_M]
+
+    def _approach(self, lane: str, eta: float) -> tuple[float, float]:
+        """(depart speed [m/s], depart position [m]) on ``lane`` to reach its end in ``eta`` seconds.
+
+        SUMO refuses (for good: "never switches to 'G'" / "unpriorised junction") to insert a
+        vehicle with a fixed speed that could not stop before a closed link ahead, so the car
+        starts at least its braking distance before the stop line (arriving a little later
+        than the ego if need be), slower on a short lane.
+        """
+        length = self.sim.lane.getLength(lane)
+        speed = min(RUNNER_SPEED, self.sim.lane.getMaxSpeed(lane))
+        decel = self.sim.vehicletype.getDecel("bg_car")
+        room = max(length - INSERT_STOP_MARGIN_M - 0.5, 0.0)
+        speed = min(speed, math.sqrt(2.0 * decel * room))
+        pos = max(length - speed * eta, 0.5)
+        pos = min(pos, length - speed * speed / (2.0 * decel) - INSERT_STOP_MARGIN_M)
+        return speed, max(pos, 0.5)
+
+    def _link_index(self, via: str) -> tuple[str, int]:
+        """(traffic light, index into its state string) of the link through internal lane ``via``."""
+        tls = self.world.via_tls.get(via, "")
+        if not tls:
+            return "", -1
+        for i, links in enumerate(self.sim.trafficlight.getControlledLinks(tls)):
+            if any(link[2] == via for link in links):
+                return tls, i
+        return tls, -1
+
+    def _link_state(self, via: str) -> str:
+        """Current signal state of the link through internal lane ``via`` ('' if unsignalized)."""
+        tls, i = self._link_index(via)
+        if i < 0:
+            return ""
+        state = self.sim.trafficlight.getRedYellowGreenState(tls)
+        return state[i] if i < len(state) else ""
+
+    def _red_for(self, via: str, seconds: float) -> bool:
+        """The link through ``via`` shows red now and for at least the next ``seconds`` (by its program)."""
+        tl = self.sim.trafficlight
+        tls, i = self._link_index(via)
+        if i < 0:
+            return False
+        state = tl.getRedYellowGreenState(tls)
+        if i >= len(state) or state[i] not in "rR":
+            return False
+        program = tl.getProgram(tls)
+        logic = next((lg for lg in tl.getAllProgramLogics(tls) if lg.programID == program), None)
+        if logic is None or not logic.phases:
+            return False
+        k = tl.getPhase(tls)
+        ahead = tl.getNextSwitch(tls) - self.sim.simulation.getTime()  # [s] left of the current phase
+        for _ in range(2 * len(logic.phases)):
+            if ahead >= seconds:
+                return True
+            k = (k + 1) % len(logic.phases)
+            phase_state = logic.phases[k].state
+            if i >= len(phase_state) or phase_state[i] not in "rR":
+                return False
+            ahead += logic.phases[k].duration
+        return ahead >= seconds
+
+    def _via_chain(self, via: str, to_lane: str) -> list[str]:
+        """The internal lanes of the link through ``via`` towards ``to_lane``, in order."""
+        out = [via]
+        while len(out) < 4:
+            nxt = [lk[4] for lk in self.sim.lane.getLinks(out[-1]) if lk[4] and lk[0] == to_lane]
+            if not nxt:
+                break
+            out.append(nxt[0])
+        return out
+
+    def _foe_lanes(self, via: str, any_path: bool = False) -> list[tuple[str, str, str]]:
+        """(incoming lane, exit edge, first internal lane) of the foe approaches whose path through
+        the junction of ``via`` meets the route's: crossing paths first (straight ones before
+        turning ones), then paths that only merge with the route's; with ``any_path`` also the
+        other approaches of the junction, nearest path first."""
+        from shapely.geometry import LineString
+
         junction = via[1:].rsplit("_", 2)[0]
         my_edge = self._incoming_of(via).rsplit("_", 1)[0]
+        mine = LineString([p for v in self._route_vias(via) for p in self.sim.lane.getShape(v)])
+        ranked = []
         for in_lane in self._junction_incoming_lanes(junction):
             if in_lane.rsplit("_", 1)[0] == my_edge:
                 continue
             for to_lane, _prio, _open, _foe, v, _state, direction, _len in self.sim.lane.getLinks(in_lane):
-                if direction == "s" and v and self._crosses(v, via):
-                    return in_lane, to_lane.rsplit("_", 1)[0]
-        return None
+                if not v or direction in ("t", "T"):
+                    continue
+                theirs = LineString([p for w in self._via_chain(v, to_lane) for p in self.sim.lane.getShape(w)])
+                if mine.intersects(theirs):
+                    rank = (0 if mine.crosses(theirs) else 1, direction != "s", 0.0)
+                elif any_path:
+                    rank = (2, False, round(mine.distance(theirs), 3))
+                else:
+                    continue
+                ranked.append(((*rank, in_lane, v), (in_lane, to_lane.rsplit("_", 1)[0], v)))
+        return [r[1] for r in sorted(ranked)]
 
     def _incoming_of(self, via: str) -> str:
         for in_lane in self._junction_incoming_lanes(via[1:].rsplit("_", 2)[0]):
@@ -283,13 +466,6 @@ class ScenarioDirector:
                 if "passenger" in self.sim.lane.getAllowed(lane) or not self.sim.lane.getAllowed(lane):
                     lanes.append(lane)
         return lanes
-
-    def _crosses(self, via_a: str, via_b: str) -> bool:
-        from shapely.geometry import LineString
-
-        a = LineString(self.sim.lane.getShape(via_a))
-        b = LineString(self.sim.lane.getShape(via_b))
-        return bool(a.intersects(b))
 
     # -------------------------------------------------------------- cut_in
     def _start_cut_in(self, act: _Active, ego: EgoState) -> None:
@@ -317,6 +493,8 @@ class ScenarioDirector:
     def _step_cut_in(self, act: _Active, t: float, ego: EgoState) -> None:
         if not self._alive(act.actor):
             act.state = "done"
+            return
+        if not self._driving(act.actor):  # added this step, inserted with the next one
             return
         if t - act.t0 >= 1.0:
             self.sim.vehicle.changeLane(act.actor, act.data["target"], 2.0)

@@ -111,7 +111,9 @@ SUITES = [
         "train_town01_like.yaml",
         "town01_like",
         "training suite on town01_like (start/end pairs disjoint from the evaluation suite)",
-        targets=_spread(460, 1180, 10),
+        # town01_like's long blocks (larger kerb radii since junction radius 8 m) leave no
+        # ~460 m path with 2 signals, a stop sign, both turns and 3 triggers: start at 520 m
+        targets=_spread(520, 1180, 10),
         tolerance=25,
         density=20,
         pedestrians=60,
@@ -257,11 +259,38 @@ def route_score(info: cs.RouteInfo) -> tuple:
     return (min(len(tls_nodes), 6) + min(len(stop_nodes), 2) + min(left, 3) + min(right, 3),)
 
 
+def _choose(net, spec: SuiteSpec, infos: list, target: float, tol: float, rng: tuple[float, float],
+            used_pairs: set, used_starts: set, usage: Counter):
+    """(info, scenarios) of the best candidate within ``tol`` of ``target``, or None."""
+    lo, hi = rng
+    near = [
+        i
+        for i in infos
+        if abs(i.length - target) <= tol and lo <= i.length <= hi and (i.edges[0], i.edges[-1]) not in used_pairs
+    ]
+    fresh = [i for i in near if i.edges[0] not in used_starts] or near
+    fresh.sort(key=lambda i: (tuple(-x for x in route_score(i)), abs(i.length - target), i.edges))
+    chosen, chosen_key = None, None
+    for info in fresh[: spec.examine]:
+        n_max = min(spec.max_scenarios, max(spec.min_scenarios, int(info.length // 230)))
+        scen = place_scenarios(net, info, spec.types, n_max, usage)
+        if len(scen) < spec.min_scenarios:
+            continue
+        # most triggers, then the least-used scenario types, then the richer route
+        key = (len(scen), -sum(usage[t] for t, _ in scen), len({t for t, _ in scen}), route_score(info))
+        if chosen_key is None or key > chosen_key:
+            chosen, chosen_key = (info, scen), key
+    return chosen
+
+
 def build_suite(spec: SuiteSpec, done: dict[str, SuiteSpec]) -> None:
     net_path = NETWORKS_DIR / f"{spec.town}.net.xml"
     net = cs.load_net(str(net_path))
     has_stop = any(n.getType() in cs.STOP_CONTROLLED for n in net.getNodes())
-    lo_t, hi_t = min(spec.targets) - spec.tolerance, max(spec.targets) + spec.tolerance
+    lo, hi = cs.length_range(spec.file)
+    # pool covers the widest tolerance tried below (a superset: the walks do not depend on it)
+    lo_t = max(min(spec.targets) - 4 * spec.tolerance, lo)
+    hi_t = min(max(spec.targets) + 4 * spec.tolerance, hi)
     pool = candidate_pool(net, spec.file, hi_t, lo_t, spec.walks_per_edge)
     infos = []
     for edges in pool:
@@ -280,29 +309,19 @@ def build_suite(spec: SuiteSpec, done: dict[str, SuiteSpec]) -> None:
     used_pairs = {(r["edges"][0], r["edges"][-1]) for f in spec.exclude_pairs_from for r in done[f].routes}
     used_starts: set[str] = set()
     usage: Counter = Counter()
-    lo, hi = cs.length_range(spec.file)
     for k, target in enumerate(spec.targets):
-        near = [
-            i
-            for i in infos
-            if abs(i.length - target) <= spec.tolerance
-            and lo <= i.length <= hi
-            and (i.edges[0], i.edges[-1]) not in used_pairs
-        ]
-        fresh = [i for i in near if i.edges[0] not in used_starts] or near
-        fresh.sort(key=lambda i: (tuple(-x for x in route_score(i)), abs(i.length - target), i.edges))
-        chosen, chosen_key = None, None
-        for info in fresh[: spec.examine]:
-            n_max = min(spec.max_scenarios, max(spec.min_scenarios, int(info.length // 230)))
-            scen = place_scenarios(net, info, spec.types, n_max, usage)
-            if len(scen) < spec.min_scenarios:
-                continue
-            # most triggers, then the least-used scenario types, then the richer route
-            key = (len(scen), -sum(usage[t] for t, _ in scen), len({t for t, _ in scen}), route_score(info))
-            if chosen_key is None or key > chosen_key:
-                chosen, chosen_key = (info, scen), key
+        chosen = None
+        # the suite's tolerance first; where no candidate fits, widen it (x2, x4), never
+        # beyond the suite's length range
+        for tol in (spec.tolerance, 2 * spec.tolerance, 4 * spec.tolerance):
+            chosen = _choose(net, spec, infos, target, tol, (lo, hi), used_pairs, used_starts, usage)
+            if chosen is not None:
+                break
         if chosen is None:
-            raise SystemExit(f"{spec.file}: no candidate route for target {target} m (pool {len(infos)})")
+            raise SystemExit(
+                f"{spec.file}: no candidate route for target {target} m within +-{4 * spec.tolerance:g} m "
+                f"(pool {len(infos)} routes meeting the junction/turn requirements)"
+            )
         info, scen = chosen
         usage.update(t for t, _ in scen)
         used_pairs.add((info.edges[0], info.edges[-1]))

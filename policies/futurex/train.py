@@ -45,6 +45,7 @@ class TrainConfig:
     device: str = "cpu"
     seed: int = 0
     max_val_samples: int = 3000
+    samples_per_epoch: int = 0  # 0 = every training sample once per epoch; else a random subset of this size
 
     def __post_init__(self) -> None:
         if self.kind not in ("futurex", "ltf"):
@@ -199,6 +200,8 @@ def train(cfg: TrainConfig) -> Path:
 
     for epoch in range(1, cfg.epochs + 1):
         perm = rng.permutation(train_idx)
+        if cfg.samples_per_epoch:
+            perm = perm[: cfg.samples_per_epoch]
         sums: dict[str, float] = {}
         steps = 0
         bar = tqdm(range(0, len(perm) - cfg.batch_size + 1, cfg.batch_size), desc=f"epoch {epoch}", file=sys.stderr,

@@ -216,3 +216,26 @@ def test_polygon_clearances(town):
         else:
             assert 1.0 <= d <= 2.0, (p.get("id"), d)
             assert max(poly.bounds[2] - poly.bounds[0], poly.bounds[3] - poly.bounds[1]) < 0.5
+
+
+def test_describe_suite_lists_every_route_as_the_harness_measures_it():
+    from harness.suite import load_suite
+    from harness.suite_info import describe_suite, summarise_suite
+    from harness.sumo.routing import resolve_route
+
+    text = describe_suite("ci")
+    suite = load_suite("ci")
+    _suite_obj, rows = summarise_suite("ci")
+    for spec, row in zip(suite.routes, rows, strict=True):
+        line = next(ln for ln in text.splitlines() if ln.strip().startswith(spec.id + " "))
+        assert f"{resolve_route(suite, spec).length_m:.1f}" in line
+        assert all(f"{s.type}@{s.at:g}" in line for s in spec.scenarios)
+        assert row.signals == 1 and row.stops == 1, line  # ci routes: the signal c and one stop sign
+
+
+def test_plot_suite_writes_a_png(tmp_path):
+    pytest.importorskip("matplotlib")
+    from harness.suite_info import plot_suite
+
+    out = plot_suite("ci", tmp_path / "ci.png", dpi=40)
+    assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"

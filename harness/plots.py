@@ -1,0 +1,286 @@
+"""Report figures (SPEC §8): ``summary.png`` for a run directory and a map PNG per route run.
+
+matplotlib (Agg) only; no SUMO. ``summary_png`` reads the run's routes.csv;
+``route_map_png`` draws the network (``harness.sumo.netmap.load_static_map``, sumolib
+only), the route, the ego track when one is given and the route run's infractions.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from harness.report import PER_KM_COLUMNS, STATUS_COMPLETED, RouteRow, read_route_rows, summarize
+from harness.route import Route
+from harness.suite import Suite
+
+SUMMARY_NAME = "summary.png"
+ROUTE_MAPS_DIR = "routes"
+MAP_MARGIN_M = 40.0  # [m] around the route (and track) in a route map
+ARROW_EVERY_M = 100  # [m] direction arrows along the route
+DPI = 110
+MAX_BARS_LABELLED = 60  # route-run bars beyond this lose their tick labels
+
+# status colours (DS bars)
+COLOUR_COMPLETED = "#2e8b57"
+COLOUR_AGENT_FAILED = "#e8a33d"  # deviated / blocked / timed out: the driving ended it
+COLOUR_FAULT = "#c0392b"  # planner / simulation / worker failure
+# map colours
+COLOUR_ROAD = "#d0d0d0"
+COLOUR_JUNCTION = "#c4c4c4"
+COLOUR_WALK = "#ecebe4"
+COLOUR_POLYGON = "#d9c7a7"
+COLOUR_ROUTE = "#1f6fd1"
+COLOUR_TRACK = "#111111"
+
+#: infraction kind -> (marker, colour, label)
+INFRACTION_STYLE: dict[str, tuple[str, str, str]] = {
+    "collisions_pedestrian": ("X", "#d62728", "pedestrian collision"),
+    "collisions_vehicle": ("o", "#d62728", "vehicle collision"),
+    "collisions_layout": ("s", "#8c564b", "layout collision"),
+    "red_light": ("^", "#ff1493", "red light"),
+    "stop_infraction": ("h", "#ff7f0e", "stop sign"),
+    "outside_route_lanes": ("D", "#9467bd", "outside route lanes"),
+    "route_dev": ("P", "#7f3fbf", "route deviation"),
+    "route_timeout": ("*", "#555555", "route timeout"),
+    "vehicle_blocked": ("v", "#000000", "blocked"),
+}
+AGENT_ENDINGS = ("Failed - Agent deviated", "Failed - Agent got blocked", "Failed - Agent timed out")
+
+
+def _pyplot() -> Any:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    return plt
+
+
+def status_colour(status: str) -> str:
+    if status == STATUS_COMPLETED:
+        return COLOUR_COMPLETED
+    if status.startswith(AGENT_ENDINGS):
+        return COLOUR_AGENT_FAILED
+    return COLOUR_FAULT
+
+
+def route_map_path(out_dir: Path | str, route_id: str, seed: int) -> Path:
+    return Path(out_dir) / ROUTE_MAPS_DIR / f"{route_id}_seed{seed}.png"
+
+
+# ---------------------------------------------------------------- summary.png
+
+
+def summary_png(out_dir: Path | str, rows: Sequence[RouteRow] | None = None) -> Path | None:
+    """``out_dir/summary.png``: DS per route run, infractions per km, OR; None without rows."""
+    out = Path(out_dir)
+    rows = list(rows) if rows is not None else read_route_rows(out / "routes.csv")
+    if not rows:
+        return None
+    plt = _pyplot()
+    rows = sorted(rows, key=lambda r: (r.policy, r.mode, r.route_index, r.route_id, r.seed))
+    groups = summarize(rows)
+    width = min(max(8.0, 0.35 * len(rows) + 5.0), 30.0)
+    fig = plt.figure(figsize=(width, 7.5))
+    grid = fig.add_gridspec(2, 4, height_ratios=[1.15, 1.0], hspace=0.45, wspace=0.7)
+    _ds_bars(fig.add_subplot(grid[0, :]), rows)
+    _per_km_bars(fig.add_subplot(grid[1, :3]), groups)
+    _or_bars(fig.add_subplot(grid[1, 3]), groups)
+    title = "\n".join(f"{g['suite']} · {policy_label(str(g['policy']))} · {g['mode']}: DS {float(g['DS_mean']):.1f} "
+                         f"(RC {float(g['RC_mean']):.1f}, IS {float(g['IS_mean']):.2f}) over {g['routes']} runs"
+                         for g in groups)
+    fig.suptitle(title, fontsize=10)
+    path = out / SUMMARY_NAME
+    _save(fig, path)
+    plt.close(fig)
+    return path
+
+
+def _ds_bars(ax: Any, rows: Sequence[RouteRow]) -> None:
+    x = np.arange(len(rows))
+    ax.bar(x, [r.RC for r in rows], color="none", edgecolor="#888888", linewidth=0.8, label="RC")
+    ax.bar(x, [r.DS for r in rows], color=[status_colour(r.status) for r in rows], width=0.6, label="DS")
+    for xi, r in zip(x, rows):
+        ax.text(xi, r.DS + 1.5, f"{r.DS:.0f}", ha="center", va="bottom", fontsize=7)
+    policies = {(r.policy, r.mode) for r in rows}
+    labels = [f"{r.route_id}/s{r.seed}" + (f"\n{policy_label(r.policy)}:{r.mode}" if len(policies) > 1 else "")
+              for r in rows]
+    if len(rows) <= MAX_BARS_LABELLED:
+        ax.set_xticks(x, labels, rotation=35, ha="right", fontsize=7)
+    else:
+        ax.set_xticks([])
+    ax.set_ylim(0, 110)
+    ax.set_ylabel("score [0–100]")
+    ax.set_title("driving score per route run (filled: DS, outline: RC)", fontsize=9)
+    from matplotlib.patches import Patch
+
+    handles = [Patch(color=COLOUR_COMPLETED, label="completed"),
+               Patch(color=COLOUR_AGENT_FAILED, label="deviated / blocked / timed out"),
+               Patch(color=COLOUR_FAULT, label="failed (planner / simulation)"),
+               Patch(facecolor="none", edgecolor="#888888", label="RC")]
+    ax.legend(handles=handles, fontsize=7, loc="upper left", bbox_to_anchor=(1.0, 1.0), frameon=False)
+    ax.grid(axis="y", alpha=0.3)
+
+
+def policy_label(policy: str) -> str:
+    """``path/to/file.py:Class`` -> ``file.py:Class``; built-in names unchanged."""
+    target, sep, cls = policy.rpartition(":")
+    return f"{Path(target).name}:{cls}" if sep and target.endswith(".py") else policy
+
+
+def _group_label(g: dict[str, Any]) -> str:
+    return f"{policy_label(str(g['policy']))}:{g['mode']}"
+
+
+def _per_km_bars(ax: Any, groups: Sequence[dict[str, Any]]) -> None:
+    names = [n for n, key in PER_KM_COLUMNS if key != "outside_route_lanes"]
+    x = np.arange(len(names))
+    w = 0.8 / max(len(groups), 1)
+    vals: list[float] = []
+    for i, g in enumerate(groups):
+        vals += [float(g[n]) for n in names]
+        mine = vals[-len(names):]
+        bars = ax.bar(x + (i - (len(groups) - 1) / 2) * w, [v if math.isfinite(v) else 0.0 for v in mine], w,
+                      label=_group_label(g))
+        for b, v in zip(bars, mine):
+            if math.isfinite(v) and v > 0:
+                ax.text(b.get_x() + b.get_width() / 2, b.get_height(), f"{v:.2f}", ha="center", va="bottom",
+                        fontsize=7)
+    ax.set_xticks(x, names, fontsize=8)
+    ax.set_ylabel("infractions / km")
+    km = sum(float(g["km_driven"]) for g in groups)
+    ax.set_title(f"infractions per km driven ({km:.2f} km in all)", fontsize=9)
+    ax.grid(axis="y", alpha=0.3)
+    if len(groups) > 1:
+        ax.legend(fontsize=7)
+    _floor_axis(ax, vals)
+
+
+def _or_bars(ax: Any, groups: Sequence[dict[str, Any]]) -> None:
+    vals = [float(g["OR"]) for g in groups]
+    x = np.arange(len(groups))
+    ax.bar(x, [v if math.isfinite(v) else 0.0 for v in vals], 0.6, color="#9467bd")
+    for xi, v in zip(x, vals):
+        ax.text(xi, v if math.isfinite(v) else 0.0, f"{v:.1f}" if math.isfinite(v) else "n/a", ha="center",
+                va="bottom", fontsize=7)
+    ax.set_xticks(x, [_group_label(g) for g in groups], rotation=20, ha="right", fontsize=7)
+    ax.set_ylabel("OR [% of km]")
+    ax.set_title("outside route lanes", fontsize=9)
+    _floor_axis(ax, vals)
+    ax.grid(axis="y", alpha=0.3)
+
+
+def _floor_axis(ax: Any, values: Sequence[float]) -> None:
+    """y from 0; an all-zero panel gets 0..1 rather than matplotlib's ±0.05."""
+    top = max((v for v in values if math.isfinite(v)), default=0.0)
+    ax.set_ylim(0, top * 1.15 if top > 0 else 1.0)
+
+
+def _save(fig: Any, path: Path) -> None:
+    """Write atomically: a reader never sees half a PNG."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(f".{path.name}.tmp")
+    fig.savefig(tmp, dpi=DPI, bbox_inches="tight", format="png")
+    tmp.replace(path)
+
+
+# ---------------------------------------------------------------- routes/<route_id>_seed<s>.png
+
+
+def _in_view(shape: np.ndarray, view: tuple[float, float, float, float]) -> bool:
+    xmin, ymin, xmax, ymax = view
+    return bool(len(shape) and shape[:, 0].max() >= xmin and shape[:, 0].min() <= xmax
+                and shape[:, 1].max() >= ymin and shape[:, 1].min() <= ymax)
+
+
+def _view(points: np.ndarray) -> tuple[float, float, float, float]:
+    lo, hi = points.min(axis=0) - MAP_MARGIN_M, points.max(axis=0) + MAP_MARGIN_M
+    span = float(max(hi - lo))  # square view: the network's metres look square
+    mid = (lo + hi) / 2
+    return (float(mid[0] - span / 2), float(mid[1] - span / 2), float(mid[0] + span / 2), float(mid[1] + span / 2))
+
+
+def _draw_network(ax: Any, smap: Any, view: tuple[float, float, float, float], metres_to_points: float) -> None:
+    from matplotlib.collections import LineCollection, PolyCollection
+
+    polys = [p.shape for p in smap.polygons if _in_view(p.shape, view)]
+    if polys:
+        ax.add_collection(PolyCollection(polys, facecolors=COLOUR_POLYGON, edgecolors="none", zorder=1))
+    junctions = [j for j in smap.junctions if len(j) >= 3 and _in_view(j, view)]
+    if junctions:
+        ax.add_collection(PolyCollection(junctions, facecolors=COLOUR_JUNCTION, edgecolors="none", zorder=2))
+    for drivable, colour, z in ((False, COLOUR_WALK, 2), (True, COLOUR_ROAD, 3)):
+        lanes = [ln for ln in smap.lanes if ln.drivable == drivable and (drivable or ln.walkable)
+                 and _in_view(ln.shape, view)]
+        if lanes:  # lanes drawn at their real width
+            widths = [max(ln.width * metres_to_points, 0.5) for ln in lanes]
+            ax.add_collection(LineCollection([ln.shape for ln in lanes], linewidths=widths, colors=colour,
+                                             capstyle="butt", zorder=z))
+
+
+def route_map_png(out_dir: Path | str, suite: Suite, route: Route, infractions: Sequence[Any], seed: int = 0,
+                  track: np.ndarray | Sequence[Sequence[float]] | None = None, row: RouteRow | None = None) -> Path:
+    """``out_dir/routes/<route_id>_seed<seed>.png``: lanes, the route, the ego track, infractions by kind.
+
+    ``infractions``: objects with ``kind``, ``x``, ``y`` (InfractionRow / InfractionEvent);
+    ``track``: float [N, ≥3] rows (t, x, y, ...) of the ego, world frame [m] (optional);
+    ``row``: the route run's routes.csv row, for the title.
+    """
+    from harness.sumo.netmap import load_static_map
+
+    plt = _pyplot()
+    smap = load_static_map(Path(suite.network), Path(suite.poly) if suite.poly else None)
+    pts = np.asarray(route.points, dtype=np.float64)  # [M, 2] world [m]
+    trk = np.asarray(track, dtype=np.float64) if track is not None and len(track) else np.zeros((0, 3))  # [N, ≥3]
+    extent = np.vstack([pts, trk[:, 1:3]]) if len(trk) else pts
+    view = _view(extent)
+    size_in = 8.0
+    fig, ax = plt.subplots(figsize=(size_in, size_in))
+    metres_to_points = size_in * 72.0 / (view[2] - view[0]) * 0.88  # axes ≈ 88 % of the figure
+    _draw_network(ax, smap, view, metres_to_points)
+    ax.plot(pts[:, 0], pts[:, 1], color=COLOUR_ROUTE, lw=max(2.5, 1.2 * metres_to_points), alpha=0.75,
+            solid_capstyle="round", zorder=4, label="route")
+    for k in range(ARROW_EVERY_M // 2, len(pts) - 3, ARROW_EVERY_M):  # driving direction (1 m points)
+        ax.annotate("", xy=pts[k + 3], xytext=pts[k], zorder=6,
+                    arrowprops={"arrowstyle": "-|>", "color": COLOUR_ROUTE, "lw": 1.2, "mutation_scale": 13})
+    ax.plot(*pts[0], marker="o", ms=9, color=COLOUR_ROUTE, mec="white", zorder=7, ls="none", label="start")
+    ax.plot(*pts[-1], marker="s", ms=9, color="white", mec=COLOUR_ROUTE, mew=2.5, zorder=7, ls="none", label="end")
+    if len(trk):
+        ax.plot(trk[:, 1], trk[:, 2], color=COLOUR_TRACK, lw=1.2, ls="--", zorder=5, label="ego track")
+    _draw_infractions(ax, infractions)
+    ax.set_xlim(view[0], view[2])
+    ax.set_ylim(view[1], view[3])
+    ax.set_aspect("equal")
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("y [m]")
+    ax.tick_params(labelsize=7)
+    title = f"{suite.name} · {route.id} · seed {seed} · {route.length_m:.0f} m"
+    if row is not None:
+        import textwrap
+
+        title += (f"\n{policy_label(row.policy)}:{row.mode} · DS {row.DS:.1f} (RC {row.RC:.1f}, IS {row.IS:.2f})\n"
+                  + textwrap.shorten(row.status, 110, placeholder=" …"))
+    ax.set_title(title, fontsize=9)
+    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0), frameon=False, borderaxespad=0.0)
+    path = route_map_path(out_dir, route.id, seed)
+    _save(fig, path)
+    plt.close(fig)
+    return path
+
+
+def _draw_infractions(ax: Any, infractions: Sequence[Any]) -> None:
+    by_kind: dict[str, list[tuple[float, float]]] = {}
+    for ev in infractions:
+        x, y = float(ev.x), float(ev.y)
+        if math.isfinite(x) and math.isfinite(y):
+            by_kind.setdefault(ev.kind, []).append((x, y))
+    for kind, xy in by_kind.items():
+        marker, colour, label = INFRACTION_STYLE.get(kind, ("x", "#333333", kind))
+        arr = np.asarray(xy)  # [K, 2]
+        ax.scatter(arr[:, 0], arr[:, 1], marker=marker, s=110, c=colour, edgecolors="white", linewidths=1.0,
+                   zorder=8, label=f"{label} ({len(xy)})")

@@ -1,0 +1,245 @@
+"""FutureX and ltf as harness policies (SPEC §4, §9, §10), and their checkpoint format.
+
+A checkpoint is two files side by side:
+
+- ``<name>.pt``: a plain state dict (tensors only), read with ``torch.load(weights_only=True)``;
+- ``<name>.json``: the manifest: ``format``, ``kind`` (futurex | ltf), ``model`` (FutureXConfig
+  fields), ``T``, ``K``, ``bev`` (harness.bev.BevSpec.manifest() of the training data),
+  ``parameters``, ``torch``, ``commit``, and whatever the trainer adds (``training_data`` …).
+
+Loading checks the BEV manifest against this harness's renderer (channel names and order,
+version) and every observation against the checkpoint (channels, shape, dtype), and names
+the field that differs.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import tempfile
+from collections.abc import Mapping
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import torch
+
+from harness import Observation, Plan, RouteInfo
+from harness.bev import BEV_VERSION, BevSpec
+from policies.futurex.model import MODES, FutureX, FutureXConfig, count_parameters
+
+CHECKPOINT_FORMAT = "futurex-checkpoint-v1"
+WEIGHTS_DIR = Path(__file__).resolve().parent / "weights"  # bundled weights (written by `futurex-sumo train`)
+RESERVED_KEYS = ("format", "kind", "model", "T", "K", "parameters")  # set by save_checkpoint only
+
+
+class CheckpointError(ValueError):
+    """A checkpoint or its manifest does not fit this harness or this observation."""
+
+
+def manifest_path(weights: Path | str) -> Path:
+    """The JSON manifest beside a ``.pt`` file."""
+    return Path(weights).with_suffix(".json")
+
+
+def _git_commit() -> str:
+    try:
+        res = subprocess.run(["git", "rev-parse", "HEAD"], cwd=Path(__file__).resolve().parent,
+                             capture_output=True, text=True, timeout=5, check=False)
+    except (OSError, subprocess.SubprocessError):
+        return "unknown"
+    return res.stdout.strip() if res.returncode == 0 and res.stdout.strip() else "unknown"
+
+
+def _atomic_write_bytes(path: Path, write: Any) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "wb") as f:
+            write(f)
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def save_checkpoint(path: Path | str, model: FutureX, cfg: FutureXConfig | None = None,
+                    extra_manifest: Mapping[str, Any] | None = None) -> Path:
+    """Write ``path`` (.pt, state dict) and its JSON manifest atomically; returns the manifest path.
+
+    ``extra_manifest`` adds fields (``training_data``, ``epochs``, ``commit``, a ``bev`` manifest
+    when the BEV is not BevSpec(size_px=cfg.bev_size)); it may not set RESERVED_KEYS.
+    """
+    path = Path(path)
+    cfg = cfg or model.cfg
+    if cfg != model.cfg:
+        raise CheckpointError(f"save_checkpoint: cfg differs from the model's own config:\n{cfg}\n{model.cfg}")
+    extra = dict(extra_manifest or {})
+    clash = sorted(set(extra) & set(RESERVED_KEYS))
+    if clash:
+        raise CheckpointError(f"save_checkpoint: extra_manifest may not set {clash}")
+    manifest: dict[str, Any] = {
+        "format": CHECKPOINT_FORMAT,
+        "kind": "futurex" if cfg.world_model else "ltf",
+        "model": cfg.to_dict(),
+        "T": cfg.horizon,
+        "K": cfg.segments if cfg.world_model else None,
+        "parameters": count_parameters(model),
+        "bev": BevSpec(size_px=cfg.bev_size).manifest(),
+        "torch": torch.__version__,
+        "commit": _git_commit(),
+    }
+    manifest.update(extra)
+    state = {k: v.detach().cpu().clone() for k, v in model.state_dict().items()}  # plain tensors only
+    _atomic_write_bytes(path, lambda f: torch.save(state, f))
+    mpath = manifest_path(path)
+    _atomic_write_bytes(mpath, lambda f: f.write((json.dumps(manifest, indent=2, sort_keys=True) + "\n").encode()))
+    return mpath
+
+
+def check_bev_manifest(manifest: Mapping[str, Any], cfg: FutureXConfig, where: str = "checkpoint") -> BevSpec:
+    """The checkpoint's BevSpec, after checking it against this renderer and the model config."""
+    bev = manifest.get("bev")
+    if not isinstance(bev, Mapping):
+        raise CheckpointError(f"{where}: manifest lacks field 'bev' (the BEV channel manifest)")
+    try:
+        spec = BevSpec.from_manifest(bev)  # channel names and order must be harness.bev.CHANNELS
+    except ValueError as exc:
+        raise CheckpointError(f"{where}: {exc}") from None
+    if spec.version != BEV_VERSION:
+        raise CheckpointError(f"{where}: BEV manifest field 'version' is {spec.version!r}, "
+                              f"this renderer has {BEV_VERSION!r}")
+    if spec.size_px != cfg.bev_size:
+        raise CheckpointError(f"{where}: BEV manifest field 'size_px' is {spec.size_px}, "
+                              f"the model config has bev_size {cfg.bev_size}")
+    if len(spec.channels) != cfg.bev_channels:
+        raise CheckpointError(f"{where}: BEV manifest field 'channels' has {len(spec.channels)} names, "
+                              f"the model config has bev_channels {cfg.bev_channels}")
+    return spec
+
+
+def load_checkpoint(path: Path | str) -> tuple[FutureX, FutureXConfig, dict[str, Any]]:
+    """(model in eval mode, its config, its manifest) from ``path`` (.pt) and the JSON beside it."""
+    path = Path(path)
+    mpath = manifest_path(path)
+    for p, what in ((path, "weights"), (mpath, "manifest")):
+        if not p.is_file():
+            raise FileNotFoundError(f"FutureX {what} not found: {p}. Train a model with `futurex-sumo train` "
+                                    "(it writes <name>.pt and <name>.json), or pass weights=PATH.")
+    try:
+        manifest = json.loads(mpath.read_text())
+    except json.JSONDecodeError as exc:
+        raise CheckpointError(f"{mpath}: not valid JSON: {exc}") from None
+    if manifest.get("format") != CHECKPOINT_FORMAT:
+        raise CheckpointError(f"{mpath}: manifest field 'format' is {manifest.get('format')!r}, "
+                              f"expected {CHECKPOINT_FORMAT!r}")
+    if not isinstance(manifest.get("model"), Mapping):
+        raise CheckpointError(f"{mpath}: manifest lacks field 'model' (the FutureXConfig)")
+    try:
+        cfg = FutureXConfig.from_dict(manifest["model"])
+    except (TypeError, ValueError) as exc:
+        raise CheckpointError(f"{mpath}: manifest field 'model': {exc}") from None
+    if manifest.get("T") != cfg.horizon:
+        raise CheckpointError(f"{mpath}: manifest field 'T' is {manifest.get('T')!r}, model.horizon is {cfg.horizon}")
+    if cfg.world_model and manifest.get("K") != cfg.segments:
+        raise CheckpointError(f"{mpath}: manifest field 'K' is {manifest.get('K')!r}, "
+                              f"model.segments is {cfg.segments}")
+    check_bev_manifest(manifest, cfg, str(mpath))
+    model = FutureX(cfg)
+    state = torch.load(path, map_location="cpu", weights_only=True)
+    try:
+        model.load_state_dict(state, strict=True)
+    except RuntimeError as exc:
+        raise CheckpointError(f"{path}: weights do not fit the manifest's model config: {exc}") from None
+    model.eval()
+    return model, cfg, manifest
+
+
+def check_observation(obs: Observation, spec: BevSpec, where: str = "checkpoint") -> None:
+    """Raise CheckpointError naming the first field where ``obs`` differs from the checkpoint's BEV."""
+    want = tuple(spec.channels)
+    got = tuple(obs.channels)
+    if got != want:
+        i = next((i for i, (a, b) in enumerate(zip(got, want)) if a != b), min(len(got), len(want)))
+        raise CheckpointError(f"{where}: observation field 'channels' differs at index {i}: "
+                              f"got {got[i] if i < len(got) else '<none>'!r}, "
+                              f"the model was trained with {want[i] if i < len(want) else '<none>'!r}")
+    shape = (len(want), spec.size_px, spec.size_px)
+    if tuple(obs.bev.shape) != shape:
+        raise CheckpointError(f"{where}: observation field 'bev' has shape {tuple(obs.bev.shape)}, "
+                              f"the model was trained on {shape}")
+    if obs.bev.dtype != np.uint8:
+        raise CheckpointError(f"{where}: observation field 'bev' has dtype {obs.bev.dtype}, expected uint8")
+
+
+class _TorchPolicy:
+    privileged = False
+
+    def __init__(self, weights: Path | str, threads: int) -> None:
+        if threads < 1:
+            raise ValueError(f"threads must be >= 1, got {threads}")
+        torch.set_num_threads(threads)
+        self.threads = threads
+        self.weights = Path(weights)
+        self.model, self.cfg, self.manifest = load_checkpoint(self.weights)
+        self.bev_spec = BevSpec.from_manifest(self.manifest["bev"])  # what the harness must render
+
+    def reset(self, route: RouteInfo) -> None:
+        """Stateless between plans: nothing to reset."""
+
+    def _forward(self, obs: Observation, mode: str) -> Any:
+        check_observation(obs, self.bev_spec, str(manifest_path(self.weights)))
+        bev = torch.tensor(obs.bev, dtype=torch.uint8)[None]  # [1, C, H, W]
+        speed = torch.tensor([float(obs.speed)], dtype=torch.float32)  # [1]
+        tp = torch.tensor(np.asarray(obs.target_point, dtype=np.float32).reshape(1, 2))  # [1, 2]
+        cmd = torch.tensor([int(obs.command)], dtype=torch.long)  # [1]
+        with torch.inference_mode():
+            return self.model(bev, speed, tp, cmd, mode)
+
+
+class FutureXPolicy(_TorchPolicy):
+    """FutureX planner: ``mode`` instant | thinking | auto (refine only where d > 0.5)."""
+
+    def __init__(self, mode: str = "auto", weights: str | None = None, k: int = 2, threads: int = 1) -> None:
+        if mode not in MODES:
+            raise ValueError(f"FutureXPolicy mode must be one of {MODES}, got {mode!r}")
+        k = int(k)
+        if k not in (2, 4):
+            raise ValueError(f"FutureXPolicy k must be 2 or 4, got {k}")
+        super().__init__(weights if weights is not None else WEIGHTS_DIR / f"futurex_k{k}.pt", int(threads))
+        where = str(manifest_path(self.weights))
+        if not self.cfg.world_model:
+            raise CheckpointError(f"{where}: manifest field 'kind' is 'ltf' (no world model); use the ltf policy")
+        if self.cfg.segments != k:
+            raise CheckpointError(f"{where}: manifest field 'K' is {self.cfg.segments}, but k={k} was asked")
+        self.mode = mode
+        self.k = k
+
+    def plan(self, obs: Observation) -> Plan:
+        out = self._forward(obs, self.mode)
+        refined = bool(out.refined[0])
+        return Plan(
+            waypoints=out.waypoints[0].numpy().astype(np.float32),  # [T, 3]
+            mode="thinking" if refined else "instant",
+            think_score=float(out.d[0]),
+            initial_waypoints=out.w[0].numpy().astype(np.float32),  # [T, 3]
+        )
+
+
+class LTFPolicy(_TorchPolicy):
+    """The ltf baseline: the same encoder and policy head, no world model; always instant."""
+
+    def __init__(self, weights: str | None = None, threads: int = 1, mode: str = "instant") -> None:
+        if mode != "instant":
+            raise ValueError(f"LTFPolicy has no world model and only runs mode 'instant', got {mode!r}")
+        super().__init__(weights if weights is not None else WEIGHTS_DIR / "ltf.pt", int(threads))
+        if self.cfg.world_model:
+            raise CheckpointError(f"{manifest_path(self.weights)}: manifest field 'kind' is 'futurex'; "
+                                  "use the futurex policy (mode instant) for it")
+        self.mode = mode
+
+    def plan(self, obs: Observation) -> Plan:
+        out = self._forward(obs, "instant")
+        w = out.w[0].numpy().astype(np.float32)  # [T, 3]
+        return Plan(waypoints=w, mode="instant", think_score=None, initial_waypoints=w)
