@@ -81,6 +81,15 @@ def build_parser() -> argparse.ArgumentParser:
     c.add_argument("--every", type=int, default=10, help="[ticks] snapshot spacing stored (10 = 0.5 s)")
     c.add_argument("--quiet", action="store_true")
 
+    cmp = sub.add_parser("compare", help="exit 1 if a candidate run regressed against a reference routes.csv")
+    cmp.add_argument("--reference", type=Path, required=True, help="reference routes.csv (several seeds)")
+    cmp.add_argument("--candidate", type=Path, required=True, help="candidate run directory or routes.csv")
+    cmp.add_argument("--verbose", action="store_true", help="print every check, not only the failed ones")
+
+    si = sub.add_parser("suites", help="print each suite's routes (lengths, junctions, scenarios); optionally draw maps")
+    si.add_argument("routes", nargs="*", help="suites (default: town01_like town05_like ci)")
+    si.add_argument("--plot", type=Path, default=None, help="folder for a PNG map per suite")
+
     t = sub.add_parser("train", help="train FutureX or the ltf baseline on collected episodes")
     t.add_argument("--config", type=Path, default=None, help="train config YAML (policies/futurex/configs/*.yaml)")
     t.add_argument("--kind", choices=["futurex", "ltf"], default=None)
@@ -127,6 +136,19 @@ def main(argv: Sequence[str] | None = None) -> int:
             from harness.collect import collect_command
 
             return collect_command(args)
+        if args.command == "compare":
+            from harness.compare import compare_command
+
+            return compare_command(args)
+        if args.command == "suites":
+            from harness.suite_info import describe_suite, plot_suite
+
+            for name in args.routes or ["town01_like", "town05_like", "ci"]:
+                print(describe_suite(name))
+                if args.plot is not None:
+                    args.plot.mkdir(parents=True, exist_ok=True)
+                    print(f"wrote {plot_suite(name, args.plot / (Path(name).stem + '.png'))}")
+            return 0
         if args.command == "train":
             from policies.futurex.train import train_command
 
