@@ -94,29 +94,140 @@ def bench_ticks(routes: str, ticks: int, vehicles: int, pedestrians: int, seed: 
     return times
 
 
+def bench_planner(calls: int) -> dict[str, np.ndarray]:
+    """FutureX forward latency [ms] at batch 1 on one thread: instant, thinking K = 2 and K = 4."""
+    import torch
+
+    from policies.futurex.model import FutureX, FutureXConfig
+
+    torch.set_num_threads(1)
+    out: dict[str, np.ndarray] = {}
+    g = torch.Generator().manual_seed(0)
+    for k in (2, 4):
+        model = FutureX(FutureXConfig(segments=k)).eval()
+        x = ((torch.rand(1, 14, 128, 128, generator=g) > 0.9).to(torch.uint8) * 255, torch.tensor([5.0]),
+             torch.tensor([[20.0, 1.0]]), torch.tensor([0]))
+        for mode in (("instant", "thinking") if k == 2 else ("thinking",)):
+            ts = np.zeros(calls)
+            with torch.inference_mode():
+                for _ in range(5):
+                    model(*x, mode=mode)
+                for i in range(calls):
+                    t0 = time.perf_counter()
+                    model(*x, mode=mode)
+                    ts[i] = (time.perf_counter() - t0) * 1e3
+            out[f"planner_{mode}_k{k}" if mode == "thinking" else "planner_instant"] = ts
+    return out
+
+
+def bench_ipc(calls: int) -> np.ndarray:
+    """Planner-process round trip minus the child's compute [ms], with a full-size BEV."""
+    from harness.api import Observation, RouteInfo
+    from harness.bev import CHANNELS
+    from harness.planner import RemotePolicy
+
+    obs = Observation(np.zeros((14, 128, 128), np.uint8), CHANNELS, 5.0, np.array([20.0, 0.0], np.float32), 0,
+                      np.stack([np.arange(64.0), np.zeros(64)], 1).astype(np.float32), 0.0)
+    info = RouteInfo("bench", "bench", obs.route_ahead, np.zeros(64, np.int8), 64.0, 0)
+    ts = np.zeros(calls)
+    with RemotePolicy("constant-velocity") as policy:
+        policy.reset(info)
+        for _ in range(5):
+            policy.plan(obs)
+        policy.reset(info)
+        for i in range(calls):
+            t0 = time.perf_counter()
+            policy.plan(obs)
+            ts[i] = (time.perf_counter() - t0) * 1e3
+        compute = policy.stats().compute_ms_mean
+    return ts - compute
+
+
+def bench_closed_loop(routes: str, route_id: str) -> list[dict[str, object]]:
+    """Real-time factor (sim s per wall s, one worker) of each policy on one route, planner in its own process."""
+    from pathlib import Path as _P
+
+    from harness.jobs import RouteJob, execute_job
+    from harness.suite import resolve_suite_path
+
+    weights = _P(__file__).resolve().parent.parent / "policies" / "futurex" / "weights"
+    cases = [("autopilot", "auto")]
+    if (weights / "ltf.pt").is_file():
+        cases.append(("ltf", "instant"))
+    if (weights / "futurex_k2.pt").is_file():
+        cases += [("futurex", "instant"), ("futurex", "thinking"), ("futurex", "auto")]
+    rows: list[dict[str, object]] = []
+    for policy, mode in cases:
+        res = execute_job(RouteJob(str(resolve_suite_path(routes)), route_id, 0, policy, mode, "longest6"))
+        r = res.row
+        rows.append({"policy": policy, "mode": mode, "status": r.status, "sim_s": round(r.sim_time_s, 1),
+                     "wall_s": round(r.wall_time_s, 2), "realtime_factor": round(r.realtime_factor, 1),
+                     "planner_ms_mean": round(r.planner_ms_mean, 2), "think_ratio": r.think_ratio})
+    return rows
+
+
+def _peak_rss_mb() -> tuple[float, float]:
+    """(this process, largest finished child) peak RSS [MB] (Linux ru_maxrss is in kB)."""
+    import resource
+
+    return (resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0,
+            resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024.0)
+
+
+def _stats_row(name: str, ms: np.ndarray) -> dict[str, object]:
+    return {"component": name, "median_ms": round(float(np.median(ms)), 4), "p95_ms": round(float(np.percentile(ms, 95)), 4)}
+
+
 def bench_command(args: argparse.Namespace) -> int:
     import cv2
 
     cv2.setNumThreads(1)
     routes = args.routes or DEFAULT_SUITE
-    times = bench_ticks(routes, args.ticks, args.vehicles, args.pedestrians)
     info = _machine()
     print(f"futurex-sumo bench on {info['cpu']} ({info['cores']} cores), commit {info['commit']}")
+    times = bench_ticks(routes, args.ticks, args.vehicles, args.pedestrians)
     print(f"suite {routes}, {args.vehicles} background vehicles, {args.pedestrians} pedestrians, "
           f"{len(times['tick_total'])} ticks")
-    print(f"{'component':<12} {'median ms':>10} {'p95 ms':>8}")
-    rows = []
-    for name in COMPONENTS:
-        med, p95 = float(np.median(times[name])), float(np.percentile(times[name], 95))
-        rows.append({"component": name, "median_ms": round(med, 4), "p95_ms": round(p95, 4)})
-        print(f"{name:<12} {med:>10.3f} {p95:>8.3f}")
+    rows = [_stats_row(name, times[name]) for name in COMPONENTS]
+    if not args.ticks_only:
+        rows += [_stats_row(k, v) for k, v in bench_planner(args.calls).items()]
+        rows.append(_stats_row("planner_ipc_round_trip", bench_ipc(args.calls)))
+    print(f"{'component':<24} {'median ms':>10} {'p95 ms':>8}")
+    for r in rows:
+        print(f"{r['component']:<24} {r['median_ms']:>10.3f} {r['p95_ms']:>8.3f}")
     rtf = 0.05e3 / float(np.median(times["tick_total"]))
     print(f"harness real-time factor without planner: {rtf:.1f}x (20 Hz ticks, one core)")
+    scaling: list[dict[str, object]] = []
+    loop: list[dict[str, object]] = []
+    if not args.ticks_only:
+        print(f"{'vehicles':>8} {'pedestrians':>11} {'tick median ms':>15}")
+        for n in (50, 100, 200, 400):
+            t = bench_ticks(routes, max(args.ticks // 4, 200), n, int(0.6 * n))["tick_total"]
+            scaling.append({"vehicles": n, "pedestrians": int(0.6 * n), "tick_median_ms": round(float(np.median(t)), 4)})
+            print(f"{n:>8} {int(0.6 * n):>11} {float(np.median(t)):>15.3f}")
+        loop = bench_closed_loop(args.loop_routes, args.loop_route_id)
+        print(f"closed loop on {args.loop_routes}/{args.loop_route_id} (one worker, planner in its own process):")
+        print(f"{'policy':<10} {'mode':<9} {'RTF':>6} {'planner ms':>10} {'think':>6}  status")
+        for r in loop:
+            print(f"{r['policy']!s:<10} {r['mode']!s:<9} {r['realtime_factor']!s:>6} {r['planner_ms_mean']!s:>10} "
+                  f"{r['think_ratio']!s:>6}  {r['status']}")
+        sim_mb, child_mb = _peak_rss_mb()
+        print(f"peak RSS: simulation worker {sim_mb:.0f} MB, planner process {child_mb:.0f} MB")
+        rows.append({"component": "peak_rss_sim_worker_mb", "median_ms": round(sim_mb, 1), "p95_ms": ""})
+        rows.append({"component": "peak_rss_planner_mb", "median_ms": round(child_mb, 1), "p95_ms": ""})
     if args.out:
-        args.out.parent.mkdir(parents=True, exist_ok=True)
-        with args.out.open("w", newline="") as f:
-            w = csv.DictWriter(f, fieldnames=["component", "median_ms", "p95_ms", *info])
-            w.writeheader()
-            for r in rows:
-                w.writerow(r | info)
+        args.out.mkdir(parents=True, exist_ok=True)
+        _write_csv(args.out / "components.csv", [r | info for r in rows])
+        if scaling:
+            _write_csv(args.out / "scaling.csv", scaling)
+        if loop:
+            _write_csv(args.out / "closed_loop.csv", loop)
+        print(f"wrote {args.out}/components.csv scaling.csv closed_loop.csv")
     return 0
+
+
+def _write_csv(path: Path, rows: list[dict[str, object]]) -> None:
+    with path.open("w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(rows[0]))
+        w.writeheader()
+        w.writerows(rows)

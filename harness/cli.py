@@ -106,7 +106,11 @@ def build_parser() -> argparse.ArgumentParser:
     bench.add_argument("--ticks", type=int, default=2000)
     bench.add_argument("--vehicles", type=int, default=100)
     bench.add_argument("--pedestrians", type=int, default=60)
-    bench.add_argument("--out", type=Path, default=None, help="CSV file for the numbers")
+    bench.add_argument("--out", type=Path, default=None, help="folder for components.csv, scaling.csv, closed_loop.csv")
+    bench.add_argument("--calls", type=int, default=200, help="planner calls timed per mode")
+    bench.add_argument("--ticks-only", action="store_true", help="only the harness tick components")
+    bench.add_argument("--loop-routes", default="ci", help="suite of the closed-loop real-time-factor runs")
+    bench.add_argument("--loop-route-id", default="ci_00")
     return p
 
 
