@@ -38,17 +38,10 @@ from pathlib import Path
 import sumolib
 import yaml
 
+from harness.suite import SCENARIO_TYPES
+
 NETWORKS_DIR = Path(__file__).resolve().parent
 
-SCENARIO_TYPES = (
-    "lead_brake",
-    "ped_crossing",
-    "parked_obstacle",
-    "red_light_runner",
-    "junction_crossing",
-    "cut_in",
-    "control_loss",
-)
 START_MARGIN_M = 80.0  # [m] first trigger at least this far along the route
 END_MARGIN_M = 60.0  # [m] last trigger at least this far before the end
 TRIGGER_SPACING_M = 100.0  # [m] min. distance between two triggers

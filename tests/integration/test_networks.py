@@ -13,6 +13,8 @@ from pathlib import Path
 import pytest
 import yaml
 
+import harness.suite
+
 sumolib = pytest.importorskip("sumolib")
 shapely = pytest.importorskip("shapely")
 from shapely.geometry import LineString, Polygon  # noqa: E402
@@ -29,15 +31,7 @@ TOWNS = ("ci_town", "town01_like", "town02_like", "town03_like", "town05_like")
 EVAL_SUITES = {"town01_like.yaml": (686.0, 1130.0), "town05_like.yaml": (1018.0, 2101.0)}
 TRAIN_SUITES = ("train_town01_like.yaml", "train_town02_like.yaml", "train_town03_like.yaml", "train_town05_like.yaml")
 ALL_SUITES = (*EVAL_SUITES, *TRAIN_SUITES, "ci.yaml")
-SCENARIO_TYPES = {
-    "lead_brake",
-    "ped_crossing",
-    "parked_obstacle",
-    "red_light_runner",
-    "junction_crossing",
-    "cut_in",
-    "control_loss",
-}
+SCENARIO_TYPES = set(harness.suite.SCENARIO_TYPES)
 
 
 def _load_checker():
