@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import math
 import sys
 from collections.abc import Sequence
@@ -46,6 +47,9 @@ class RunRequest:
     in_process_planner: bool = False  # run the policy inside the route's process (no timeout, no isolation)
 
 
+SINGLE_MODE_POLICIES = {"ltf": "instant"}  # built-ins with one mode only
+
+
 def _select(suite: Suite, ids: tuple[str, ...]) -> list[str]:
     known = [r.id for r in suite.routes]
     for rid in ids:
@@ -58,6 +62,8 @@ def run_suite(req: RunRequest) -> Path:
     """Run every (route, seed) of the request; returns the output directory."""
     suite = load_suite(req.routes)
     ids = _select(suite, req.route_ids)
+    if req.policy in SINGLE_MODE_POLICIES:  # their rows say what they ran, whatever --mode defaulted to
+        req = dataclasses.replace(req, mode=SINGLE_MODE_POLICIES[req.policy])
     routes = {spec.id: resolve_route(suite, spec) for spec in suite.routes if spec.id in ids}  # fail early
     from policies import make_policy
 

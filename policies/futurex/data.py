@@ -30,7 +30,9 @@ from harness.route import Route
 from harness.suite import load_suite
 from harness.sumo.netmap import load_static_map
 
-HISTORY_FRAMES = 2  # frames before f needed for the −0.5 s / −1.0 s channels
+HISTORY_FRAMES = 2  # frames before f rendered into the −0.5 s / −1.0 s channels
+STANDING_SPEED_MPS = 0.1  # [m/s] "standing" for thin_standing
+STANDING_PROGRESS_M = 0.5  # [m] ... and moving less than this over the label horizon
 AUG_LATERAL_M = 1.0  # [m] max lateral shift of the augmented copy
 AUG_YAW_RAD = math.radians(10.0)  # [rad] max rotation of the augmented copy
 
@@ -117,7 +119,7 @@ def _episode_arrays(path: Path, renderer_for: dict[str, BevRenderer], cfg: DataC
             out["lab" + suffix].append(lab)
         out["speed"].append(np.float32(snap.ego.speed))
         out["cmd"].append(np.int64(tracker.command()))
-        valid[f] = f >= HISTORY_FRAMES and f + T < n
+        valid[f] = f + T < n  # the first frames have no history, as the first observation of an episode
     arrays = {k: np.stack(v) for k, v in out.items() if v}
     arrays["valid"] = valid
     return arrays, f"{meta['suite']}/{meta['route_id']}"
@@ -163,6 +165,28 @@ def split_by_route(data: DatasetArrays, val_fraction: float, seed: int) -> tuple
     frame_val = ep_is_val[data.episode]
     idx = np.arange(len(data.valid))
     return idx[data.valid & ~frame_val], idx[data.valid & frame_val]
+
+
+def valid_frames(episode: np.ndarray, horizon: int) -> np.ndarray:
+    """bool [N]: frame i has ``horizon`` later frames in its own episode (episode int [N], contiguous)."""
+    starts = np.r_[0, np.flatnonzero(np.diff(episode)) + 1]  # [E] first frame of each episode
+    lengths = np.diff(np.r_[starts, len(episode)])  # [E]
+    pos = np.arange(len(episode)) - np.repeat(starts, lengths)  # [N] index within the episode
+    return pos + horizon < np.repeat(lengths, lengths)
+
+
+def thin_standing(data: DatasetArrays, idx: np.ndarray, keep: float, seed: int) -> np.ndarray:
+    """Drop most samples where the expert stands still for the whole horizon.
+
+    The expert stands ~40 % of the time (queues, red lights); trained on that as is, a cloned
+    policy learns "standing -> keep standing" and never starts (the inertia problem of
+    behaviour cloning, Codevilla et al. 2019). Keeps each such sample with probability ``keep``.
+    """
+    speed = data.clean.speed[idx]  # [N] [m/s]
+    last_x = data.labels_clean[idx, -1, 0]  # [N] [m] expert's forward progress after T·0.5 s
+    stays = (speed < STANDING_SPEED_MPS) & (last_x < STANDING_PROGRESS_M)
+    rng = np.random.default_rng(seed)
+    return idx[~stays | (rng.random(len(idx)) < keep)]
 
 
 def unpack_bev(packed: np.ndarray, channels: int) -> np.ndarray:

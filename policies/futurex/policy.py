@@ -27,6 +27,7 @@ import torch
 
 from harness import Observation, Plan, RouteInfo
 from harness.bev import BEV_VERSION, BevSpec
+from policies.futurex.creep import StuckDetector, creep_waypoints
 from policies.futurex.model import MODES, FutureX, FutureXConfig, count_parameters
 
 CHECKPOINT_FORMAT = "futurex-checkpoint-v1"
@@ -176,7 +177,7 @@ def check_observation(obs: Observation, spec: BevSpec, where: str = "checkpoint"
 class _TorchPolicy:
     privileged = False
 
-    def __init__(self, weights: Path | str, threads: int) -> None:
+    def __init__(self, weights: Path | str, threads: int, creep: bool = True) -> None:
         if threads < 1:
             raise ValueError(f"threads must be >= 1, got {threads}")
         torch.set_num_threads(threads)
@@ -184,9 +185,19 @@ class _TorchPolicy:
         self.weights = Path(weights)
         self.model, self.cfg, self.manifest = load_checkpoint(self.weights)
         self.bev_spec = BevSpec.from_manifest(self.manifest["bev"])  # what the harness must render
+        self.stuck = StuckDetector() if creep else None  # TransFuser-style creeping when stuck
+
+    def _creep_plan(self, obs: Observation, think_score: float | None) -> Plan | None:
+        """The creep plan when the stuck detector fires, else None."""
+        if self.stuck is None or not self.stuck.creep(obs):
+            return None
+        w = creep_waypoints(obs.route_ahead, self.cfg.horizon)  # [T, 3]
+        return Plan(waypoints=w, mode="instant", think_score=think_score, initial_waypoints=w)
 
     def reset(self, route: RouteInfo) -> None:
-        """Stateless between plans: nothing to reset."""
+        """Only the stuck detector keeps state between plans."""
+        if self.stuck is not None:
+            self.stuck.reset()
 
     def _forward(self, obs: Observation, mode: str) -> Any:
         check_observation(obs, self.bev_spec, str(manifest_path(self.weights)))
@@ -201,13 +212,14 @@ class _TorchPolicy:
 class FutureXPolicy(_TorchPolicy):
     """FutureX planner: ``mode`` instant | thinking | auto (refine only where d > 0.5)."""
 
-    def __init__(self, mode: str = "auto", weights: str | None = None, k: int = 2, threads: int = 1) -> None:
+    def __init__(self, mode: str = "auto", weights: str | None = None, k: int = 2, threads: int = 1,
+                 creep: bool = True) -> None:
         if mode not in MODES:
             raise ValueError(f"FutureXPolicy mode must be one of {MODES}, got {mode!r}")
         k = int(k)
         if k not in (2, 4):
             raise ValueError(f"FutureXPolicy k must be 2 or 4, got {k}")
-        super().__init__(weights if weights is not None else WEIGHTS_DIR / f"futurex_k{k}.pt", int(threads))
+        super().__init__(weights if weights is not None else WEIGHTS_DIR / f"futurex_k{k}.pt", int(threads), bool(creep))
         where = str(manifest_path(self.weights))
         if not self.cfg.world_model:
             raise CheckpointError(f"{where}: manifest field 'kind' is 'ltf' (no world model); use the ltf policy")
@@ -219,6 +231,9 @@ class FutureXPolicy(_TorchPolicy):
     def plan(self, obs: Observation) -> Plan:
         out = self._forward(obs, self.mode)
         refined = bool(out.refined[0])
+        creep = self._creep_plan(obs, float(out.d[0]))
+        if creep is not None:
+            return creep
         return Plan(
             waypoints=out.waypoints[0].numpy().astype(np.float32),  # [T, 3]
             mode="thinking" if refined else "instant",
@@ -230,10 +245,10 @@ class FutureXPolicy(_TorchPolicy):
 class LTFPolicy(_TorchPolicy):
     """The ltf baseline: the same encoder and policy head, no world model; always instant."""
 
-    def __init__(self, weights: str | None = None, threads: int = 1, mode: str = "instant") -> None:
+    def __init__(self, weights: str | None = None, threads: int = 1, mode: str = "instant", creep: bool = True) -> None:
         if mode != "instant":
             raise ValueError(f"LTFPolicy has no world model and only runs mode 'instant', got {mode!r}")
-        super().__init__(weights if weights is not None else WEIGHTS_DIR / "ltf.pt", int(threads))
+        super().__init__(weights if weights is not None else WEIGHTS_DIR / "ltf.pt", int(threads), bool(creep))
         if self.cfg.world_model:
             raise CheckpointError(f"{manifest_path(self.weights)}: manifest field 'kind' is 'futurex'; "
                                   "use the futurex policy (mode instant) for it")
@@ -242,4 +257,4 @@ class LTFPolicy(_TorchPolicy):
     def plan(self, obs: Observation) -> Plan:
         out = self._forward(obs, "instant")
         w = out.w[0].numpy().astype(np.float32)  # [T, 3]
-        return Plan(waypoints=w, mode="instant", think_score=None, initial_waypoints=w)
+        return self._creep_plan(obs, None) or Plan(waypoints=w, mode="instant", think_score=None, initial_waypoints=w)

@@ -20,7 +20,16 @@ import torch
 import yaml
 
 from harness.episode_io import load_meta
-from policies.futurex.data import DataConfig, DatasetArrays, FrameInputs, build_arrays, split_by_route, unpack_bev
+from policies.futurex.data import (
+    DataConfig,
+    DatasetArrays,
+    FrameInputs,
+    build_arrays,
+    split_by_route,
+    thin_standing,
+    unpack_bev,
+    valid_frames,
+)
 from policies.futurex.losses import futurex_loss, ltf_loss, traj_l1
 from policies.futurex.model import FutureX, FutureXConfig
 from policies.futurex.policy import save_checkpoint
@@ -45,6 +54,7 @@ class TrainConfig:
     device: str = "cpu"
     seed: int = 0
     max_val_samples: int = 3000
+    keep_standing: float = 0.25  # share of "expert stands still all horizon" samples kept (see data.thin_standing)
     samples_per_epoch: int = 0  # 0 = every training sample once per epoch; else a random subset of this size
 
     def __post_init__(self) -> None:
@@ -82,7 +92,7 @@ def _cached_arrays(cfg: TrainConfig) -> DatasetArrays:
             return DatasetArrays(
                 FrameInputs(d["bev"], d["speed"], d["tp"], d["cmd"]),
                 FrameInputs(d["bev_a"], d["speed"], d["tp_a"], d["cmd"]),
-                d["lab"], d["lab_a"], d["valid"], d["episode"], [str(k) for k in d["route_key"]], int(d["channels"]))
+                d["lab"], d["lab_a"], valid_frames(d["episode"], cfg.model.get("horizon", 8)), d["episode"], [str(k) for k in d["route_key"]], int(d["channels"]))
     data = build_arrays(DataConfig(root, augment=True, seed=cfg.seed), paths)
     assert data.aug is not None and data.labels_aug is not None
     np.savez(cache, bev=data.clean.bev, speed=data.clean.speed, tp=data.clean.target_point, cmd=data.clean.command,
@@ -186,6 +196,8 @@ def train(cfg: TrainConfig) -> Path:
     model_cfg = FutureXConfig.from_dict(cfg.model | {"world_model": cfg.kind == "futurex"})
     model = FutureX(model_cfg).to(device)
     train_idx, val_idx = split_by_route(data, cfg.val_fraction, cfg.seed)
+    if cfg.keep_standing < 1.0:
+        train_idx = thin_standing(data, train_idx, cfg.keep_standing, cfg.seed)
     val_idx = val_idx[:: max(1, len(val_idx) // cfg.max_val_samples)]
     batcher = Batcher(data, model_cfg.seg_len, model_cfg.segments, device)
     opt = torch.optim.Adam(model.parameters(), lr=cfg.lr, weight_decay=cfg.weight_decay)

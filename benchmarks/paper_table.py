@@ -1,0 +1,115 @@
+"""The paper's Table 3 in SUMO: ltf vs FutureX Instant / All (thinking) / Auto, seeds, both towns.
+
+    python benchmarks/paper_table.py [--towns town01_like,town05_like] [--seeds 0,1,2] [--workers 2]
+                                     [--cells ltf:instant,futurex:instant,futurex:thinking,futurex:auto]
+                                     [--out results/paper_table]
+
+Each cell (town × policy × mode) is one `futurex-sumo run` into OUT/<town>-<policy>-<mode>[-k4]/
+with --resume, so an interrupted table continues where it stopped and re-running one cell with
+the same seeds reproduces its rows exactly (same machine and versions; see NOTES.md on
+determinism). Writes OUT/routes.csv (all cells), OUT/summary.csv (mean ± std over seeds and the
+per-km columns), OUT/table.md laid out like the paper's table and OUT/ds_per_route.png.
+"""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+from harness.report import RouteRow, read_route_rows, summarize, write_summary
+from harness.run_command import RunRequest, run_suite
+
+DEFAULT_CELLS = "ltf:instant,futurex:instant,futurex:thinking,futurex:auto"
+PAPER_COLUMNS = ("Ped", "Veh", "Stat", "Red", "Stop", "OR", "Dev", "TO", "Block")
+LABELS = {("ltf", "instant"): "LTF", ("futurex", "instant"): "FutureX-Instant",
+          ("futurex", "thinking"): "FutureX-All", ("futurex", "auto"): "FutureX-Auto"}
+
+
+def _cell_dir(out: Path, town: str, policy: str, mode: str, k: int) -> Path:
+    return out / f"{town}-{policy}-{mode}" if k == 2 else out / f"{town}-{policy}-{mode}-k{k}"
+
+
+def run_cells(towns: list[str], cells: list[tuple[str, str, int]], seeds: tuple[int, ...], workers: int,
+              out: Path) -> list[RouteRow]:
+    rows: list[RouteRow] = []
+    for town in towns:
+        for policy, mode, k in cells:
+            kwargs: tuple[tuple[str, object], ...] = (("k", k),) if policy == "futurex" and k != 2 else ()
+            cell = _cell_dir(out, town, policy, mode, k)
+            run_suite(RunRequest(routes=town, policy=policy, mode=mode, seeds=seeds, workers=workers, out=cell,
+                                 resume=True, policy_kwargs=kwargs, quiet=False))
+            rows += [r for r in read_route_rows(cell / "routes.csv") if r.seed in seeds]
+    return rows
+
+
+def table_markdown(rows: list[RouteRow]) -> str:
+    lines = ["| town | method | DS ↑ | RC ↑ | IS ↑ | " + " | ".join(PAPER_COLUMNS) + " | think % | RTF |",
+             "|---|---|---|---|---|" + "---|" * len(PAPER_COLUMNS) + "---|---|"]
+    for rec in summarize(rows):
+        label = LABELS.get((str(rec["policy"]), str(rec["mode"])), f"{rec['policy']} {rec['mode']}")
+        per_km = " | ".join(f"{float(rec[c]):.2f}" for c in PAPER_COLUMNS)
+        think = float(rec["think_ratio"])
+        lines.append(
+            f"| {rec['suite']} | {label} | {float(rec['DS_mean']):.1f} ± {float(rec['DS_std']):.1f} | "
+            f"{float(rec['RC_mean']):.1f} ± {float(rec['RC_std']):.1f} | {float(rec['IS_mean']):.2f} ± "
+            f"{float(rec['IS_std']):.2f} | {per_km} | {'' if think != think else f'{100 * think:.1f}'} | "
+            f"{float(rec['realtime_factor']):.1f} |")
+    return "\n".join(lines) + "\n"
+
+
+def plot_ds_per_route(rows: list[RouteRow], path: Path) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    import numpy as np
+
+    methods = sorted({(r.policy, r.mode, r.suite) for r in rows}, key=lambda m: (m[2], m[0], m[1]))
+    routes = sorted({(r.suite, r.route_id) for r in rows})
+    fig, ax = plt.subplots(figsize=(max(8, 0.9 * len(routes)), 4.5))
+    width = 0.8 / max(1, len({(m[0], m[1]) for m in methods}))
+    kinds = sorted({(m[0], m[1]) for m in methods})
+    for j, (policy, mode) in enumerate(kinds):
+        means = [np.mean([r.DS for r in rows if (r.suite, r.route_id) == key and (r.policy, r.mode) == (policy, mode)]
+                         or [np.nan]) for key in routes]
+        ax.bar(np.arange(len(routes)) + j * width, means, width, label=LABELS.get((policy, mode), f"{policy} {mode}"))
+    ax.set_xticks(np.arange(len(routes)) + 0.4 - width / 2, [rid for _, rid in routes], rotation=45, ha="right")
+    ax.set_ylabel("DS (mean over seeds)")
+    ax.set_ylim(0, 105)
+    ax.legend(fontsize=8)
+    ax.grid(axis="y", alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def main() -> int:
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--towns", default="town01_like,town05_like")
+    p.add_argument("--seeds", default="0,1,2")
+    p.add_argument("--cells", default=DEFAULT_CELLS, help="policy:mode[:k] list")
+    p.add_argument("--workers", type=int, default=2)
+    p.add_argument("--out", type=Path, default=Path("results/paper_table"))
+    args = p.parse_args()
+    cells = []
+    for c in args.cells.split(","):
+        parts = c.split(":")
+        cells.append((parts[0], parts[1], int(parts[2]) if len(parts) > 2 else 2))
+    seeds = tuple(int(s) for s in args.seeds.split(","))
+    rows = run_cells(args.towns.split(","), cells, seeds, args.workers, args.out)
+    args.out.mkdir(parents=True, exist_ok=True)
+    from harness.report import append_route_row
+
+    combined = args.out / "routes.csv"
+    combined.unlink(missing_ok=True)
+    for r in rows:
+        append_route_row(combined, r)
+    write_summary(args.out / "summary.csv", rows)
+    (args.out / "table.md").write_text(table_markdown(rows))
+    plot_ds_per_route(rows, args.out / "ds_per_route.png")
+    print(table_markdown(rows))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
