@@ -7,6 +7,7 @@ as CARLA interpolates sparse waypoints with its global route planner).
 
 from __future__ import annotations
 
+import dataclasses
 import functools
 import warnings
 from typing import Any
@@ -24,6 +25,7 @@ from harness.route import (
 )
 from harness.suite import RouteSpec, Suite, SuiteError
 
+DEAD_END_TRIM_M = 5.0  # [m] a route ending at a dead end stops this short of the lane end (ego length)
 COMMAND_HORIZON_M = 30.0  # [m] a junction command is shown this far before the junction
 _DIRECTION_TO_COMMAND = {"l": COMMAND_LEFT, "L": COMMAND_LEFT, "t": COMMAND_LEFT,
                          "r": COMMAND_RIGHT, "R": COMMAND_RIGHT, "s": COMMAND_STRAIGHT}
@@ -155,7 +157,23 @@ def resolve_route(suite: Suite, spec: RouteSpec) -> Route:
         if i < len(conns):
             for via in _via_chain(net, conns[i]):
                 pieces.append((via.getID(), np.asarray(via.getShape(), dtype=np.float64), cmd))
-    return _assemble(spec, tuple(edge_ids), pieces)
+    route = _assemble(spec, tuple(edge_ids), pieces)
+    if _dead_end(edges[-1]):
+        route = _trim_end(route, DEAD_END_TRIM_M)
+    return route
+
+
+def _dead_end(edge: Any) -> bool:
+    """No drivable way on from this edge (the ego would leave the network at its end)."""
+    return not any(_drivable(c.getToLane()) and c.getDirection() != "t"
+                   for cs in edge.getOutgoing().values() for c in cs)
+
+
+def _trim_end(route: Route, metres: float) -> Route:
+    """The route without its last ``metres``: on a dead end the ego's centre can't reach the lane end."""
+    keep = max(len(route.points) - int(round(metres / ROUTE_POINT_SPACING_M)), 2)
+    return dataclasses.replace(route, points=route.points[:keep], commands=route.commands[:keep],
+                               lane_of_point=route.lane_of_point[:keep])
 
 
 def _assemble(spec: RouteSpec, edge_ids: tuple[str, ...], pieces: list[tuple[str, np.ndarray, int]]) -> Route:

@@ -54,6 +54,7 @@ class TrainConfig:
     device: str = "cpu"
     seed: int = 0
     max_val_samples: int = 3000
+    refine_all_weight: float = 0.25  # β: + β·mean(e_ref) over ALL rows (0 = SPEC §10 exactly; see README)
     keep_standing: float = 0.25  # share of "expert stands still all horizon" samples kept (see data.thin_standing)
     samples_per_epoch: int = 0  # 0 = every training sample once per epoch; else a random subset of this size
 
@@ -226,6 +227,9 @@ def train(cfg: TrainConfig) -> Path:
                     z_targets = [model.encode(*f) for f in b["future"]]  # K × [B, L, C], detached
                 out = model(*b["x"], mode="thinking")
                 loss, parts = futurex_loss(out, b["w_gt"], z_targets)
+                if cfg.refine_all_weight > 0.0:  # dense supervision of S, so that g = 1 can happen at all
+                    assert out.w_ref is not None
+                    loss = loss + cfg.refine_all_weight * traj_l1(out.w_ref, b["w_gt"]).mean()
             else:
                 out = model(*b["x"], mode="instant")
                 loss, parts = ltf_loss(out, b["w_gt"])

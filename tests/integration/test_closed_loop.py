@@ -280,3 +280,21 @@ def test_bad_suite_inputs_exit_nonzero_with_clear_message(suites, tmp_path: Path
     for needle in needles:
         assert needle in res.stderr, (needle, res.stderr)
     assert not (tmp_path / "out" / "routes.csv").exists()
+
+
+def test_route_ending_at_a_dead_end_completes(suites, tmp_path: Path) -> None:
+    # E -> E2 ends at the network's edge: SUMO removes a car that reaches the end of its last
+    # lane, so the route stops DEAD_END_TRIM_M short of it and the ego completes before that
+    suite = tmp_path / "dead_end.yaml"
+    shutil.copy(suites.cross_stop_net, tmp_path / suites.cross_stop_net.name)
+    suite.write_text(yaml.safe_dump({
+        "name": "dead_end", "network": suites.cross_stop_net.name, "traffic": {"vehicles": 0, "pedestrians": 0},
+        "routes": [{"id": "to_the_end", "edges": ["WC", "CE", "EE2"]}]}))
+    loaded = load_suite(suite)
+    route = resolve_route(loaded, loaded.routes[0])
+    full = 300.0  # [m] three 100 m edges
+    assert route.length_m < full - 4.0  # trimmed (the lanes end a few metres inside the junctions too)
+    for policy in ("autopilot", str(PLUGINS / "signal_ignorer.py") + ":SignalIgnorer"):
+        res = run(suite, "to_the_end", policy)
+        assert res.row.status == "Completed", describe(res)
+        assert res.row.RC == 100.0
