@@ -30,8 +30,10 @@ def _inputs(cfg: FutureXConfig, b: int) -> tuple[torch.Tensor, ...]:
     return bev, torch.rand(b, generator=g) * 10.0, torch.randn(b, 2, generator=g) * 20.0, torch.randint(0, 4, (b,))
 
 
-def train_rate(model: FutureX, batch: int, steps: int) -> float:
-    """Samples per second of full training steps (after one warm-up step)."""
+def train_rate(model: FutureX, batch: int, steps: int) -> tuple[float, float]:
+    """(samples per wall second, samples per CPU second of this process) of full training steps.
+
+    The CPU-time rate at one thread is what an idle core would do, even on a busy machine."""
     cfg = model.cfg
     model.train()
     opt = torch.optim.Adam(model.parameters(), lr=1e-4)
@@ -50,26 +52,28 @@ def train_rate(model: FutureX, batch: int, steps: int) -> float:
         opt.step()
 
     step()
-    times = []
+    times, cpu = [], []
     for _ in range(steps):
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         step()
         times.append(time.perf_counter() - t0)
-    return batch / statistics.median(times)
+        cpu.append(time.process_time() - c0)
+    return batch / statistics.median(times), batch / statistics.median(cpu)
 
 
-def latency_ms(model: FutureX, mode: str, calls: int) -> float:
-    """Median wall time of one batch-1 forward pass [ms]."""
+def latency_ms(model: FutureX, mode: str, calls: int) -> tuple[float, float]:
+    """Median (wall, CPU) time of one batch-1 forward pass [ms]."""
     model.eval()
     x = _inputs(model.cfg, 1)
-    times = []
+    times, cpu = [], []
     with torch.inference_mode():
         for i in range(calls + 10):
-            t0 = time.perf_counter()
+            t0, c0 = time.perf_counter(), time.process_time()
             model(*x, mode=mode)
             if i >= 10:
                 times.append(time.perf_counter() - t0)
-    return 1e3 * statistics.median(times)
+                cpu.append(time.process_time() - c0)
+    return 1e3 * statistics.median(times), 1e3 * statistics.median(cpu)
 
 
 def _force_switch(model: FutureX, logit: float) -> None:
@@ -79,6 +83,21 @@ def _force_switch(model: FutureX, logit: float) -> None:
     with torch.no_grad():
         last.weight.zero_()
         last.bias.fill_(logit)
+
+
+def _report_train(model: FutureX, args: argparse.Namespace) -> None:
+    torch.set_num_threads(args.train_threads)
+    wall, _ = train_rate(model, args.batch, args.steps)
+    torch.set_num_threads(1)
+    wall1, cpu1 = train_rate(model, args.batch, args.steps)
+    print(f"  train  batch {args.batch}: {wall:7.1f} samples/s wall on {args.train_threads} threads; "
+          f"1 thread: {wall1:6.1f} wall, {cpu1:6.1f} per CPU-second")
+
+
+def _report_plan(model: FutureX, label: str, mode: str, calls: int) -> None:
+    torch.set_num_threads(1)
+    wall, cpu = latency_ms(model, mode, calls)
+    print(f"  plan   {label:<15} batch 1, 1 thread: {wall:6.2f} ms wall, {cpu:6.2f} ms CPU")
 
 
 def main() -> None:
@@ -98,24 +117,18 @@ def main() -> None:
         torch.manual_seed(0)
         model = FutureX(cfg)
         print(f"\nFutureX K={k}: parameters {parameter_breakdown(model)}")
-        torch.set_num_threads(args.train_threads)
-        print(f"  train  batch {args.batch}, {args.train_threads} threads: "
-              f"{train_rate(model, args.batch, args.steps):7.1f} samples/s")
-        torch.set_num_threads(1)
+        _report_train(model, args)
         for mode in ("instant", "thinking"):
-            print(f"  plan   {mode:<15} batch 1, 1 thread: {latency_ms(model, mode, args.calls):6.2f} ms")
+            _report_plan(model, mode, mode, args.calls)
         for label, logit in (("auto (d low)", -10.0), ("auto (d high)", 10.0)):
             _force_switch(model, logit)
-            print(f"  plan   {label:<15} batch 1, 1 thread: {latency_ms(model, 'auto', args.calls):6.2f} ms")
+            _report_plan(model, label, "auto", args.calls)
     cfg = dataclasses.replace(FutureXConfig(token_dim=args.token_dim, bev_size=args.bev_size), world_model=False)
     torch.manual_seed(0)
     ltf = FutureX(cfg)
     print(f"\nltf: parameters {parameter_breakdown(ltf)}")
-    torch.set_num_threads(args.train_threads)
-    print(f"  train  batch {args.batch}, {args.train_threads} threads: "
-          f"{train_rate(ltf, args.batch, args.steps):7.1f} samples/s")
-    torch.set_num_threads(1)
-    print(f"  plan   instant         batch 1, 1 thread: {latency_ms(ltf, 'instant', args.calls):6.2f} ms")
+    _report_train(ltf, args)
+    _report_plan(ltf, "instant", "instant", args.calls)
 
 
 if __name__ == "__main__":

@@ -142,7 +142,7 @@ class SceneEncoder(nn.Module):
             convs.append(nn.Conv2d(cin, cout, 5 if i == 0 else 3, stride=2, padding=2 if i == 0 else 1))
             if i < len(widths) - 2:
                 convs.append(nn.ReLU(inplace=True))
-        self.cnn = nn.Sequential(*convs)  # [B, C_in, H, W] -> [B, C, H/2^S, W/2^S]
+        self.cnn = nn.Sequential(*convs)  # [B, C_in, H, W] -> [B, C, H/2^S, W/2^S]; cnn[0] sees bev / 255
         self.pool = nn.AdaptiveAvgPool2d(cfg.grid)  # identity when H/2^S == grid (128 px, 4 stages)
         self.pos = nn.Parameter(torch.zeros(1, cfg.grid * cfg.grid, cfg.token_dim))  # [1, G², C]
         nn.init.normal_(self.pos, std=0.02)
@@ -152,9 +152,17 @@ class SceneEncoder(nn.Module):
 
     def forward(self, bev: Tensor, speed: Tensor, target_point: Tensor, command: Tensor) -> Tensor:
         cfg = self.cfg
-        x = bev.float().contiguous(memory_format=torch.channels_last) * (1.0 / 255.0)  # [B, C_in, H, W] in [0, 1]
-        # channels-last: ≈ 1.7× faster conv forward + backward on CPU (oneDNN), same numbers
-        g = self.pool(self.cnn(x))  # [B, C, G, G]
+        if bev.dtype != torch.uint8:
+            raise TypeError(f"SceneEncoder: bev must be uint8 [B, C, H, W] (0 / 255), got {bev.dtype}")
+        # Channels-last (NHWC in memory) makes oneDNN's conv forward + backward ≈ 1.7× faster on
+        # CPU; the permute is done on uint8 and the 1/255 is folded into the first conv's weights,
+        # because converting and scaling a float copy of the BEV cost ≈ 25 % of a training step.
+        # (The state dict is unchanged by this: checkpoints of the plain cnn(bev / 255) still load.)
+        x = bev.contiguous(memory_format=torch.channels_last).float()  # [B, C_in, H, W] in {0 … 255}
+        stem = self.cnn[0]
+        assert isinstance(stem, nn.Conv2d)
+        h = F.conv2d(x, stem.weight * (1.0 / 255.0), stem.bias, stem.stride, stem.padding)  # = cnn[0](x / 255)
+        g = self.pool(self.cnn[1:](h))  # [B, C, G, G]
         grid = g.flatten(2).transpose(1, 2) + self.pos  # [B, G², C]
         s = torch.cat([
             (speed.float() / cfg.speed_scale)[:, None],  # [B, 1]

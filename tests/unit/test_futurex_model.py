@@ -133,6 +133,20 @@ def test_encode_matches_z0_and_is_deterministic_in_eval() -> None:
     torch.testing.assert_close(model.encode(*x), model(*x, mode="instant").z0)
 
 
+def test_encoder_wants_uint8_bev() -> None:
+    bev, speed, tp, cmd = _inputs(SMALL, 1)
+    with pytest.raises(TypeError, match="uint8"):
+        _model().encode(bev.float() / 255.0, speed, tp, cmd)
+
+
+def test_state_dict_layout_is_stable() -> None:
+    # Trained checkpoints (results/training/*.pt) name the first conv encoder.cnn.0 with a 5 × 5
+    # kernel; renaming or reshaping a module makes them unloadable (load_state_dict is strict).
+    sd = FutureX(FutureXConfig()).state_dict()
+    assert sd["encoder.cnn.0.weight"].shape == (16, 14, 5, 5)
+    assert sd["encoder.cnn.6.weight"].shape == (128, 64, 3, 3)
+
+
 def test_bad_mode_is_rejected() -> None:
     with pytest.raises(ValueError, match="mode"):
         _model()(*_inputs(SMALL, 1), mode="fast")
