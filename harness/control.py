@@ -64,8 +64,13 @@ class ControllerConfig:
 
     wheelbase_m: float = WHEELBASE_M  # [m] rear axle to front axle
     max_steer_rad: float = MAX_STEER_RAD  # [rad] steering angle limit (front wheel)
-    lookahead_gain_s: float = 0.1  # [s] k in L_d = k*v + L0 (NOTES "Pure pursuit")
-    lookahead_offset_m: float = 2.0  # [m] L0
+    # k and L0: NOTES' k = 0.1 s, L0 = 2 m track ideal plans best, but a learned plan's first
+    # waypoints are nearly straight even in a turn, and so short a look-ahead under-steered
+    # (ltf deviated at 3 of 6 town01_like junctions); TransFuser aims at the mean of the first two
+    # waypoints (~0.75 s ahead). k = 0.4 s, L0 = 3 m: every ltf route completed, ideal plans
+    # still track within the tests' limits.
+    lookahead_gain_s: float = 0.4  # [s] k in L_d = k*v + L0
+    lookahead_offset_m: float = 3.0  # [m] L0
     lookahead_min_m: float = 2.0  # [m] L_min (> wheelbase/2, so the ego centre is inside)
     lookahead_max_m: float = 10.0  # [m] L_max
     speed_kp: float = 1.0  # [1/s] accel per m/s of speed error

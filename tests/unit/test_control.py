@@ -220,8 +220,9 @@ def test_pure_pursuit_steer_by_hand() -> None:
     distance 2 from the rear axle solves |(1.45 + 3 t, t)| = 2, i.e.
     10 t^2 + 8.7 t + 2.1025 - 4 = 0, t = 0.18061, p = (0.5418, 0.1806),
     alpha = atan2(0.1806, 1.9918) = 0.09043 rad, delta = atan(2 * 2.9 * sin(alpha) / 2) = 0.2561 rad.
+    (L0 = 2 m set explicitly; the default look-ahead is longer.)
     """
-    cfg = ControllerConfig()
+    cfg = ControllerConfig(lookahead_gain_s=0.1, lookahead_offset_m=2.0)
     assert pure_pursuit_steer(np.array([[4.0, 0.0], [8.0, 0.0]]), 0.0, cfg) == 0.0
     w = np.array([[3.0, 1.0]])
     rear = np.array([-1.45, 0.0])
