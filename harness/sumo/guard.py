@@ -15,6 +15,10 @@ CLOSE_AHEAD_M = 9.0  # [m] any pedestrian this close ahead in the ego's corridor
 CORRIDOR_MARGIN_M = 0.7  # [m] lateral margin beyond the half widths
 SCRIPTED_AHEAD_M = 45.0  # [m] a scripted crossing pedestrian this far ahead stops it ...
 SCRIPTED_LATERAL_M = 5.0  # [m] ... when this close to its path (it has seen it step out)
+COURSE_HORIZON_S = 4.0  # [s] a scripted runner / crossing car predicted (constant velocity) this far ahead ...
+COURSE_STEP_S = 0.25  # [s]
+COURSE_MIN_GAP_M = 4.5  # [m] ... that comes this close to the ego's predicted centre stops the autopilot
+COURSE_MIN_EGO_SPEED_MPS = 2.0  # [m/s] a standing ego is predicted to start at this speed (so it stays put)
 OBSTACLE_AHEAD_M = 20.0  # [m] an obstacle overlapping the ego's corridor this far ahead stops it
 
 
@@ -25,8 +29,29 @@ def _ego_frame(ego: EgoState, xy: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return d[:, 0] * c + d[:, 1] * s, -d[:, 0] * s + d[:, 1] * c
 
 
-def autopilot_hazard(ego: EgoState, pedestrians: Boxes, scripted: set[str], obstacles: Boxes) -> bool:
-    """True when the autopilot must stand still this tick."""
+def _on_collision_course(ego: EgoState, xy: np.ndarray, yaw: np.ndarray, speed: np.ndarray) -> bool:
+    """Constant-velocity prediction: will any actor (xy [N, 2], yaw [N], speed [N]) come within
+    COURSE_MIN_GAP_M of the ego centre in the next COURSE_HORIZON_S?"""
+    t = np.arange(0.0, COURSE_HORIZON_S + 1e-9, COURSE_STEP_S)[:, None]  # [S, 1] [s]
+    ego_x = ego.x + max(ego.speed, COURSE_MIN_EGO_SPEED_MPS) * np.cos(ego.yaw) * t  # [S, 1]
+    ego_y = ego.y + max(ego.speed, COURSE_MIN_EGO_SPEED_MPS) * np.sin(ego.yaw) * t
+    ax = xy[None, :, 0] + speed[None, :] * np.cos(yaw)[None, :] * t  # [S, N]
+    ay = xy[None, :, 1] + speed[None, :] * np.sin(yaw)[None, :] * t
+    return bool((np.hypot(ax - ego_x, ay - ego_y) < COURSE_MIN_GAP_M).any())
+
+
+def autopilot_hazard(ego: EgoState, pedestrians: Boxes, scripted: set[str], obstacles: Boxes,
+                     vehicles: Boxes | None = None) -> bool:
+    """True when the autopilot must stand still this tick.
+
+    ``scripted`` holds the ids of scenario actors; scripted vehicles in ``vehicles`` (red-light
+    runners, crossing cars) are watched like scripted pedestrians: SUMO's junction model
+    assumes every foe keeps the rules, so it would drive into a runner.
+    """
+    if vehicles is not None and len(vehicles):
+        sel = np.array([vid in scripted for vid in vehicles.ids])
+        if sel.any() and _on_collision_course(ego, vehicles.xy[sel], vehicles.yaw[sel], vehicles.speed[sel]):
+            return True
     if len(pedestrians):
         ahead, lat = _ego_frame(ego, pedestrians.xy)
         half = 0.5 * ego.width + 0.5 * np.maximum(pedestrians.width, pedestrians.length) + CORRIDOR_MARGIN_M

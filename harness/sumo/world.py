@@ -29,6 +29,7 @@ START_CLEAR_RADIUS_M = 20.0  # [m] background vehicles this close to the ego's s
 EGO_START_OFFSET_POINTS = 3  # [route points = m] the ego's centre starts this far along the route
 EGO_AUTOPILOT_DECEL = 6.0  # [m/s^2] comfortable-hard braking of the autopilot ego
 LANE_CHANGE_DURATION_S = 1.5  # [s] SUMO lane changes take this long (a car does not jump a lane in 0.05 s)
+CROSSING_SCENARIO_PREFIXES = ("scn_runner", "scn_cross")  # scenario cars that break the rules across the ego's path
 CONTINUATION_EDGES = 3  # edges appended to the ego's SUMO route beyond the route's end
 SUMO_PED_LENGTH_M = 0.215  # [m] SUMO's DEFAULT_PEDTYPE
 SUMO_PED_WIDTH_M = 0.478  # [m]
@@ -287,7 +288,9 @@ class World:
 
     def _guard_autopilot(self, snap: Snapshot) -> None:
         """Hold the autopilot ego for hazards SUMO's driver model does not perceive."""
-        hazard = autopilot_hazard(snap.ego, snap.pedestrians, self.scenario_persons, snap.obstacles)
+        crossers = {v for v in self.scenario_vehicles if v.startswith(CROSSING_SCENARIO_PREFIXES)}
+        scripted = self.scenario_persons | crossers
+        hazard = autopilot_hazard(snap.ego, snap.pedestrians, scripted, snap.obstacles, snap.vehicles)
         if hazard != self._autopilot_held:
             self.sim.vehicle.setSpeed(EGO_ID, 0.0 if hazard else -1.0)
             self._autopilot_held = hazard

@@ -1,0 +1,49 @@
+"""The autopilot's privileged guard: what SUMO's driver model does not perceive stops it."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from harness.records import Boxes, EgoState
+from harness.sumo.guard import autopilot_hazard
+
+EGO = EgoState(0.0, 0.0, 0.0, 12.0)  # heading east at 12 m/s
+
+
+def boxes(ids: tuple[str, ...], xy: list[tuple[float, float]], yaw: list[float], speed: list[float],
+          size: float = 4.5) -> Boxes:
+    n = len(ids)
+    return Boxes(ids, np.array(xy, float), np.array(yaw, float), np.full(n, size), np.full(n, 1.9), np.array(speed, float))
+
+
+def test_red_light_runner_on_a_collision_course_stops_the_autopilot() -> None:
+    # the runner comes from the right (south), 30 m ahead and 30 m to the side, at 12 m/s: both
+    # reach (30, 0) in 2.5 s
+    runner = boxes(("scn_runner_1",), [(30.0, -30.0)], [math.pi / 2], [12.0])
+    assert autopilot_hazard(EGO, Boxes.empty(), {"scn_runner_1"}, Boxes.empty(), runner)
+
+
+def test_runner_that_passes_well_ahead_does_not_stop_it() -> None:
+    runner = boxes(("scn_runner_1",), [(30.0, -5.0)], [math.pi / 2], [12.0])  # crosses 2 s before the ego arrives
+    assert not autopilot_hazard(EGO, Boxes.empty(), {"scn_runner_1"}, Boxes.empty(), runner)
+
+
+def test_background_cars_are_left_to_sumo() -> None:
+    car = boxes(("bg_v1",), [(30.0, -30.0)], [math.pi / 2], [12.0])
+    assert not autopilot_hazard(EGO, Boxes.empty(), set(), Boxes.empty(), car)
+
+
+def test_pedestrian_in_the_corridor_close_ahead_stops_it() -> None:
+    ped = boxes(("bg_p1",), [(6.0, 0.5)], [0.0], [1.0], size=0.5)
+    assert autopilot_hazard(EGO, ped, set(), Boxes.empty())
+    far_side = boxes(("bg_p1",), [(6.0, 4.0)], [0.0], [1.0], size=0.5)
+    assert not autopilot_hazard(EGO, far_side, set(), Boxes.empty())
+
+
+def test_kerb_side_obstacle_only_stops_it_when_it_overlaps_the_corridor() -> None:
+    beside = boxes(("parked",), [(15.0, -2.3)], [0.0], [0.0])  # 2.3 m right: 0.3 m clearance
+    assert not autopilot_hazard(EGO, Boxes.empty(), set(), beside)
+    blocking = boxes(("parked",), [(15.0, -1.5)], [0.0], [0.0])
+    assert autopilot_hazard(EGO, Boxes.empty(), set(), blocking)
