@@ -12,6 +12,7 @@ import numpy as np
 from harness.records import Boxes, EgoState
 
 CLOSE_AHEAD_M = 9.0  # [m] any pedestrian this close ahead in the ego's corridor stops it
+GUARD_DECEL_MPS2 = 5.0  # [m/s^2] the corridor reaches the ego's braking distance at this deceleration further
 CORRIDOR_MARGIN_M = 0.7  # [m] lateral margin beyond the half widths
 SCRIPTED_AHEAD_M = 45.0  # [m] a scripted crossing pedestrian this far ahead stops it ...
 SCRIPTED_LATERAL_M = 5.0  # [m] ... when this close to its path (it has seen it step out)
@@ -55,7 +56,8 @@ def autopilot_hazard(ego: EgoState, pedestrians: Boxes, scripted: set[str], obst
     if len(pedestrians):
         ahead, lat = _ego_frame(ego, pedestrians.xy)
         half = 0.5 * ego.width + 0.5 * np.maximum(pedestrians.width, pedestrians.length) + CORRIDOR_MARGIN_M
-        close = (ahead > 0.0) & (ahead < 0.5 * ego.length + CLOSE_AHEAD_M) & (np.abs(lat) < half)
+        reach = 0.5 * ego.length + CLOSE_AHEAD_M + max(ego.speed, 0.0) ** 2 / (2.0 * GUARD_DECEL_MPS2)  # [m]
+        close = (ahead > 0.0) & (ahead < reach) & (np.abs(lat) < half)
         is_scripted = np.array([pid in scripted for pid in pedestrians.ids])
         far = is_scripted & (ahead > 0.0) & (ahead < SCRIPTED_AHEAD_M) & (np.abs(lat) < SCRIPTED_LATERAL_M)
         if bool((close | far).any()):

@@ -28,7 +28,6 @@ WARMUP_S = 5.0  # [s] background traffic runs this long before the ego is insert
 START_CLEAR_RADIUS_M = 20.0  # [m] background vehicles this close to the ego's start are removed
 EGO_START_OFFSET_POINTS = 3  # [route points = m] the ego's centre starts this far along the route
 EGO_AUTOPILOT_DECEL = 6.0  # [m/s^2] comfortable-hard braking of the autopilot ego
-LANE_CHANGE_DURATION_S = 1.5  # [s] SUMO lane changes take this long (a car does not jump a lane in 0.05 s)
 CROSSING_SCENARIO_PREFIXES = ("scn_runner", "scn_cross")  # scenario cars that break the rules across the ego's path
 CONTINUATION_EDGES = 3  # edges appended to the ego's SUMO route beyond the route's end
 SUMO_PED_LENGTH_M = 0.215  # [m] SUMO's DEFAULT_PEDTYPE
@@ -76,7 +75,6 @@ class World:
             "--no-step-log", "true", "--no-warnings", "true", "--duration-log.disable", "true",
             "--time-to-teleport", "120", "--ignore-route-errors", "true",
             "--pedestrian.model", "striping",
-            "--lanechange.duration", f"{LANE_CHANGE_DURATION_S}",  # continuous lane changes, not 3.5 m jumps
         ]
         self.sim.start(args)
         self._define_types()

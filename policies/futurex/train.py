@@ -260,9 +260,22 @@ def train(cfg: TrainConfig) -> Path:
               file=sys.stderr)
         if minutes > cfg.max_minutes:
             break
+    return ship_best(cfg, rows)
+
+
+def ship_best(cfg: TrainConfig, rows: list[dict[str, float]]) -> Path:
+    """Copy the epoch checkpoint with the lowest validation L1 of the answer the policy drives
+    with (w_ref for FutureX, w for ltf) to weights_dir/<name>.pt (+ .json)."""
+    import shutil
+
+    key = "val_l1_wref" if cfg.kind == "futurex" else "val_l1_w"
+    best = min(rows, key=lambda r: r[key])
+    src = Path(cfg.out_dir) / f"{cfg.name}_epoch{int(best['epoch'])}.pt"
     shipped = Path(cfg.weights_dir) / f"{cfg.name}.pt"
     shipped.parent.mkdir(parents=True, exist_ok=True)
-    save_checkpoint(shipped, model, model_cfg, manifest)
+    shutil.copyfile(src, shipped)
+    shutil.copyfile(src.with_suffix(".json"), shipped.with_suffix(".json"))
+    print(f"{cfg.name}: shipping epoch {int(best['epoch'])} ({key} = {best[key]:.4f})", file=sys.stderr)
     return shipped
 
 
