@@ -42,6 +42,11 @@ def run_cells(towns: list[str], cells: list[tuple[str, str, int]], seeds: tuple[
     return rows
 
 
+def _pm(mean: float, std: float, digits: int) -> str:
+    """'mean ± std', or just the mean with one seed (no spread to show)."""
+    return f"{mean:.{digits}f}" if std != std else f"{mean:.{digits}f} ± {std:.{digits}f}"
+
+
 def table_markdown(rows: list[RouteRow]) -> str:
     lines = ["| town | method | DS ↑ | RC ↑ | IS ↑ | " + " | ".join(PAPER_COLUMNS) + " | think % | RTF |",
              "|---|---|---|---|---|" + "---|" * len(PAPER_COLUMNS) + "---|---|"]
@@ -50,9 +55,9 @@ def table_markdown(rows: list[RouteRow]) -> str:
         per_km = " | ".join(f"{float(rec[c]):.2f}" for c in PAPER_COLUMNS)
         think = float(rec["think_ratio"])
         lines.append(
-            f"| {rec['suite']} | {label} | {float(rec['DS_mean']):.1f} ± {float(rec['DS_std']):.1f} | "
-            f"{float(rec['RC_mean']):.1f} ± {float(rec['RC_std']):.1f} | {float(rec['IS_mean']):.2f} ± "
-            f"{float(rec['IS_std']):.2f} | {per_km} | {'' if think != think else f'{100 * think:.1f}'} | "
+            f"| {rec['suite']} | {label} | {_pm(float(rec['DS_mean']), float(rec['DS_std']), 1)} | "
+            f"{_pm(float(rec['RC_mean']), float(rec['RC_std']), 1)} | {_pm(float(rec['IS_mean']), float(rec['IS_std']), 2)} | "
+            f"{per_km} | {'' if think != think else f'{100 * think:.1f}'} | "
             f"{float(rec['realtime_factor']):.1f} |")
     return "\n".join(lines) + "\n"
 
