@@ -162,7 +162,8 @@ def bench_closed_loop(routes: str, route_id: str) -> list[dict[str, object]]:
         r = res.row
         rows.append({"policy": policy, "mode": mode, "status": r.status, "sim_s": round(r.sim_time_s, 1),
                      "wall_s": round(r.wall_time_s, 2), "realtime_factor": round(r.realtime_factor, 1),
-                     "planner_ms_mean": round(r.planner_ms_mean, 2), "think_ratio": r.think_ratio})
+                     "planner_ms_mean": round(r.planner_ms_mean, 2),
+                     "think_ratio": round(r.think_ratio, 3) if np.isfinite(r.think_ratio) else float("nan")})
     return rows
 
 
@@ -207,10 +208,13 @@ def bench_command(args: argparse.Namespace) -> int:
             print(f"{n:>8} {int(0.6 * n):>11} {float(np.median(t)):>15.3f}")
         loop = bench_closed_loop(args.loop_routes, args.loop_route_id)
         print(f"closed loop on {args.loop_routes}/{args.loop_route_id} (one worker, planner in its own process):")
-        print(f"{'policy':<10} {'mode':<9} {'RTF':>6} {'planner ms':>10} {'think':>6}  status")
+        print(f"{'policy':<10} {'mode':<9} {'RTF':>6} {'planner ms':>10} {'think %':>8}  status")
         for r in loop:
-            print(f"{r['policy']!s:<10} {r['mode']!s:<9} {r['realtime_factor']!s:>6} {r['planner_ms_mean']!s:>10} "
-                  f"{r['think_ratio']!s:>6}  {r['status']}")
+            think = float(r["think_ratio"])  # type: ignore[arg-type]
+            planner = float(r["planner_ms_mean"])  # type: ignore[arg-type]
+            print(f"{r['policy']!s:<10} {r['mode']!s:<9} {r['realtime_factor']!s:>6} "
+                  f"{planner if np.isfinite(planner) else '-'!s:>10} "
+                  f"{f'{100 * think:.1f}' if np.isfinite(think) else '-':>8}  {r['status']}")
         sim_mb, child_mb = _peak_rss_mb()
         print(f"peak RSS: simulation worker {sim_mb:.0f} MB, planner process {child_mb:.0f} MB")
         rows.append({"component": "peak_rss_sim_worker_mb", "median_ms": round(sim_mb, 1), "p95_ms": ""})

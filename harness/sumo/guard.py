@@ -30,41 +30,88 @@ def _ego_frame(ego: EgoState, xy: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return d[:, 0] * c + d[:, 1] * s, -d[:, 0] * s + d[:, 1] * c
 
 
-def _on_collision_course(ego: EgoState, xy: np.ndarray, yaw: np.ndarray, speed: np.ndarray) -> bool:
+def _path_frame(path: np.ndarray, xy: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Points float [N, 2] -> (arc length along ``path`` [N], distance from it [N]) [m].
+
+    ``path`` float [P, 2] is the route ahead of the ego (first point at the ego, 1 m spacing).
+    A point beyond either end gets arc -1 (behind) or +inf (further than the path reaches).
+    """
+    seg = np.diff(path, axis=0)  # [P-1, 2]
+    seg_len = np.maximum(np.linalg.norm(seg, axis=1), 1e-9)  # [P-1]
+    cum = np.concatenate([[0.0], np.cumsum(seg_len)])  # [P]
+    rel = xy[:, None, :] - path[None, :-1, :]  # [N, P-1, 2]
+    u = np.clip((rel * seg[None]).sum(-1) / seg_len[None] ** 2, 0.0, 1.0)  # [N, P-1] position on each segment
+    foot = path[None, :-1, :] + u[..., None] * seg[None]  # [N, P-1, 2]
+    dist = np.linalg.norm(xy[:, None, :] - foot, axis=-1)  # [N, P-1]
+    k = np.argmin(dist, axis=1)  # [N] nearest segment
+    n = np.arange(len(xy))
+    arc = cum[k] + u[n, k] * seg_len[k]  # [N]
+    before = (k == 0) & (u[n, k] <= 0.0)
+    after = (k == len(seg) - 1) & (u[n, k] >= 1.0)
+    return np.where(before, -1.0, np.where(after, np.inf, arc)), dist[n, k]
+
+
+def _corridor(ego: EgoState, xy: np.ndarray, path: np.ndarray | None) -> tuple[np.ndarray, np.ndarray]:
+    """(distance ahead [N], lateral offset [N]) of points from the ego's corridor [m]: along the
+    route ahead when given (so a turning ego looks round the corner, not straight over the
+    kerb), else along the ego's heading."""
+    if path is None or len(path) < 2:
+        ahead, lat = _ego_frame(ego, xy)
+        return ahead, np.abs(lat)
+    arc, dist = _path_frame(path, xy)
+    ahead, lat = _ego_frame(ego, xy)
+    close = (ahead > 0.0) & (ahead < 0.5 * ego.length + 1.0)  # right at the bumper: the heading decides
+    return np.where(close, ahead, arc), np.where(close, np.minimum(np.abs(lat), dist), dist)
+
+
+def _ego_course(ego: EgoState, t: np.ndarray, path: np.ndarray | None) -> tuple[np.ndarray, np.ndarray]:
+    """The ego's predicted centre at times t [S, 1] [s]: along the route ahead at its current
+    speed (at least COURSE_MIN_EGO_SPEED_MPS), else straight along its heading. -> x, y [S, 1]."""
+    v = max(ego.speed, COURSE_MIN_EGO_SPEED_MPS)
+    if path is None or len(path) < 2:
+        return ego.x + v * np.cos(ego.yaw) * t, ego.y + v * np.sin(ego.yaw) * t
+    cum = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(path, axis=0), axis=1))])  # [P]
+    s = np.minimum(v * t[:, 0], cum[-1])  # [S]
+    return np.interp(s, cum, path[:, 0])[:, None], np.interp(s, cum, path[:, 1])[:, None]
+
+
+def _on_collision_course(ego: EgoState, xy: np.ndarray, yaw: np.ndarray, speed: np.ndarray,
+                         path: np.ndarray | None = None) -> bool:
     """Constant-velocity prediction: will any actor (xy [N, 2], yaw [N], speed [N]) come within
     COURSE_MIN_GAP_M of the ego centre in the next COURSE_HORIZON_S?"""
     t = np.arange(0.0, COURSE_HORIZON_S + 1e-9, COURSE_STEP_S)[:, None]  # [S, 1] [s]
-    ego_x = ego.x + max(ego.speed, COURSE_MIN_EGO_SPEED_MPS) * np.cos(ego.yaw) * t  # [S, 1]
-    ego_y = ego.y + max(ego.speed, COURSE_MIN_EGO_SPEED_MPS) * np.sin(ego.yaw) * t
+    ego_x, ego_y = _ego_course(ego, t, path)  # [S, 1]
     ax = xy[None, :, 0] + speed[None, :] * np.cos(yaw)[None, :] * t  # [S, N]
     ay = xy[None, :, 1] + speed[None, :] * np.sin(yaw)[None, :] * t
     return bool((np.hypot(ax - ego_x, ay - ego_y) < COURSE_MIN_GAP_M).any())
 
 
 def autopilot_hazard(ego: EgoState, pedestrians: Boxes, scripted: set[str], obstacles: Boxes,
-                     vehicles: Boxes | None = None) -> bool:
+                     vehicles: Boxes | None = None, path: np.ndarray | None = None) -> bool:
     """True when the autopilot must stand still this tick.
 
     ``scripted`` holds the ids of scenario actors; scripted vehicles in ``vehicles`` (red-light
     runners, crossing cars) are watched like scripted pedestrians: SUMO's junction model
-    assumes every foe keeps the rules, so it would drive into a runner.
+    assumes every foe keeps the rules, so it would drive into a runner. ``path`` float [P, 2]
+    is the route ahead of the ego [m] (1 m spacing, from the ego on); without it the corridor
+    runs straight along the ego's heading.
     """
     if vehicles is not None and len(vehicles):
         sel = np.array([vid in scripted for vid in vehicles.ids])
-        if sel.any() and _on_collision_course(ego, vehicles.xy[sel], vehicles.yaw[sel], vehicles.speed[sel]):
+        if sel.any() and _on_collision_course(ego, vehicles.xy[sel], vehicles.yaw[sel], vehicles.speed[sel], path):
             return True
     if len(pedestrians):
-        ahead, lat = _ego_frame(ego, pedestrians.xy)
+        ahead, lat = _corridor(ego, pedestrians.xy, path)
         half = 0.5 * ego.width + 0.5 * np.maximum(pedestrians.width, pedestrians.length) + CORRIDOR_MARGIN_M
         reach = 0.5 * ego.length + CLOSE_AHEAD_M + max(ego.speed, 0.0) ** 2 / (2.0 * GUARD_DECEL_MPS2)  # [m]
-        close = (ahead > 0.0) & (ahead < reach) & (np.abs(lat) < half)
+        close = (ahead > 0.0) & (ahead < reach) & (lat < half)
         is_scripted = np.array([pid in scripted for pid in pedestrians.ids])
-        far = is_scripted & (ahead > 0.0) & (ahead < SCRIPTED_AHEAD_M) & (np.abs(lat) < SCRIPTED_LATERAL_M)
+        far = is_scripted & (ahead > 0.0) & (ahead < SCRIPTED_AHEAD_M) & (lat < SCRIPTED_LATERAL_M)
         if bool((close | far).any()):
             return True
     if len(obstacles):
-        ahead, lat = _ego_frame(ego, obstacles.xy)
+        ahead, lat = _corridor(ego, obstacles.xy, path)
         half = 0.5 * ego.width + 0.5 * obstacles.width
-        if bool(((ahead > 0.0) & (ahead < OBSTACLE_AHEAD_M) & (np.abs(lat) < half)).any()):
+        if bool(((ahead > 0.0) & (ahead < OBSTACLE_AHEAD_M) & (lat < half)).any()):
             return True
     return False

@@ -14,6 +14,7 @@ from typing import Any
 
 import numpy as np
 
+from harness.observation import RouteTracker
 from harness.records import Boxes, EgoState, LinkAhead, Snapshot
 from harness.route import Route
 from harness.suite import ScenarioSpec
@@ -27,6 +28,7 @@ SENSING_RADIUS_M = 60.0  # [m] actors reported around the ego (covers the 64 m B
 WARMUP_S = 5.0  # [s] background traffic runs this long before the ego is inserted
 START_CLEAR_RADIUS_M = 20.0  # [m] background vehicles this close to the ego's start are removed
 EGO_START_OFFSET_POINTS = 3  # [route points = m] the ego's centre starts this far along the route
+GUARD_PATH_M = 60  # [m] route ahead the autopilot's guard watches (>= 4 s at the fastest limit)
 EGO_AUTOPILOT_DECEL = 6.0  # [m/s^2] comfortable-hard braking of the autopilot ego
 CROSSING_SCENARIO_PREFIXES = ("scn_runner", "scn_cross")  # scenario cars that break the rules across the ego's path
 CONTINUATION_EDGES = 3  # edges appended to the ego's SUMO route beyond the route's end
@@ -98,6 +100,7 @@ class World:
         self.controlled = True
         self._route: Route | None = None
         self._autopilot_held = False  # the guard holds the autopilot ego
+        self._guard_tracker: RouteTracker | None = None  # the autopilot ego's progress along its route
         self._sumo_edges: list[str] = []  # the ego's SUMO route: ours plus a continuation
         self._lane_len: dict[str, float] = {}
         self._steps_since_route_check = 0
@@ -138,6 +141,7 @@ class World:
     def insert_ego(self, route: Route, controlled: bool) -> EgoState:
         """Insert the ego at the route's start, standing, heading along the route."""
         self._route, self.controlled = route, controlled
+        self._guard_tracker = None if controlled else RouteTracker(route)
         x0, y0 = (float(v) for v in route.points[0])
         yaw0 = route.start_yaw
         k = min(EGO_START_OFFSET_POINTS, len(route.points) - 1)
@@ -288,7 +292,12 @@ class World:
         """Hold the autopilot ego for hazards SUMO's driver model does not perceive."""
         crossers = {v for v in self.scenario_vehicles if v.startswith(CROSSING_SCENARIO_PREFIXES)}
         scripted = self.scenario_persons | crossers
-        hazard = autopilot_hazard(snap.ego, snap.pedestrians, scripted, snap.obstacles, snap.vehicles)
+        path = None
+        if self._guard_tracker is not None and self._route is not None:
+            self._guard_tracker.update(snap.ego)
+            i = self._guard_tracker.index
+            path = self._route.points[i: i + GUARD_PATH_M + 1]  # [P, 2] the route ahead [m]
+        hazard = autopilot_hazard(snap.ego, snap.pedestrians, scripted, snap.obstacles, snap.vehicles, path)
         if hazard != self._autopilot_held:
             self.sim.vehicle.setSpeed(EGO_ID, 0.0 if hazard else -1.0)
             self._autopilot_held = hazard

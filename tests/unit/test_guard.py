@@ -47,3 +47,27 @@ def test_kerb_side_obstacle_only_stops_it_when_it_overlaps_the_corridor() -> Non
     assert not autopilot_hazard(EGO, Boxes.empty(), set(), beside)
     blocking = boxes(("parked",), [(15.0, -1.5)], [0.0], [0.0])
     assert autopilot_hazard(EGO, Boxes.empty(), set(), blocking)
+
+
+def _right_turn_path() -> np.ndarray:
+    """Route ahead of EGO: 8 m east, then a right turn of radius 6 m, then south. [P, 2] at ~1 m."""
+    straight = np.stack([np.arange(0.0, 8.0), np.zeros(8)], axis=1)
+    a = np.linspace(np.pi / 2, 0.0, 10)  # quarter circle round (8, -6)
+    arc = np.stack([8.0 + 6.0 * np.cos(a), -6.0 + 6.0 * np.sin(a)], axis=1)
+    south = np.stack([np.full(30, 14.0), -6.0 - np.arange(1.0, 31.0)], axis=1)
+    return np.concatenate([straight, arc, south])
+
+
+def test_turning_autopilot_ignores_a_pedestrian_standing_straight_ahead_beyond_the_corner() -> None:
+    # the pedestrian waits on the corner 12 m straight ahead, 3.4 m outside the route's right turn
+    ped = boxes(("bg_p1",), [(12.0, 2.5)], [0.0], [0.0], size=0.5)
+    slow = EgoState(0.0, 0.0, 0.0, 3.0)
+    assert autopilot_hazard(slow, ped, set(), Boxes.empty())  # a straight corridor would stop it
+    assert not autopilot_hazard(slow, ped, set(), Boxes.empty(), path=_right_turn_path())
+
+
+def test_turning_autopilot_stops_for_a_pedestrian_on_the_road_it_turns_into() -> None:
+    ped = boxes(("bg_p1",), [(13.2, -3.0)], [0.0], [0.0], size=0.5)  # in the turn, 14.3 m along the route
+    ego = EgoState(0.0, 0.0, 0.0, 6.0)  # reach 2.45 + 9 + 3.6 = 15.05 m
+    assert not autopilot_hazard(ego, ped, set(), Boxes.empty())  # 3 m right of a straight corridor
+    assert autopilot_hazard(ego, ped, set(), Boxes.empty(), path=_right_turn_path())
