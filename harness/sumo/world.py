@@ -23,7 +23,8 @@ from harness.sumo.guard import autopilot_hazard
 from harness.sumo.traffic import BackgroundTraffic
 
 EGO_ID = "ego"
-EGO_TYPE = "ego_type"
+EGO_TYPE = "ego_type"  # defined in EGO_TYPE_FILE (never teleported), sized in World._define_types
+EGO_TYPE_FILE = Path(__file__).with_name("ego_type.add.xml")
 SENSING_RADIUS_M = 60.0  # [m] actors reported around the ego (covers the 64 m BEV's corners)
 WARMUP_S = 5.0  # [s] background traffic runs this long before the ego is inserted
 START_CLEAR_RADIUS_M = 20.0  # [m] background vehicles this close to the ego's start are removed
@@ -77,6 +78,7 @@ class World:
             "--no-step-log", "true", "--no-warnings", "true", "--duration-log.disable", "true",
             "--time-to-teleport", "120", "--ignore-route-errors", "true",
             "--pedestrian.model", "striping",
+            "--additional-files", str(EGO_TYPE_FILE),
         ]
         self.sim.start(args)
         self._define_types()
@@ -114,7 +116,7 @@ class World:
         vt.copy("DEFAULT_VEHTYPE", "bg_car")
         vt.setLength("bg_car", 4.5)
         vt.setWidth("bg_car", 1.9)
-        vt.copy("DEFAULT_VEHTYPE", EGO_TYPE)
+        # EGO_TYPE itself comes from EGO_TYPE_FILE: libsumo cannot set a type's timeToTeleport
         vt.setLength(EGO_TYPE, 4.9)
         vt.setWidth(EGO_TYPE, 2.1)
         vt.setSpeedFactor(EGO_TYPE, 1.0)

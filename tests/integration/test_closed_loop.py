@@ -131,6 +131,16 @@ def test_never_moving_policy_is_blocked_after_180s(suites) -> None:
     assert_score_consistent(res)
 
 
+def test_autopilot_waiting_at_a_red_light_is_never_teleported(suites) -> None:
+    # cross_tls's light stays red for 10 000 s; SUMO teleports cars that wait 120 s
+    # (--time-to-teleport), which would carry the ego over the red light it waits at
+    res = run(suites.cross_tls, "through_red", "autopilot")
+    row = res.row
+    # it waits at the light until the route's time limit (161 s here), never carried over it
+    assert row.termination == "route_timeout", describe(res)
+    assert row.red_light == 0 and row.RC < 50.0, describe(res)
+
+
 # ---------------------------------------------------------------- 4. route deviation
 
 
