@@ -8,12 +8,15 @@ Each cell (town × policy × mode) is one `futurex-sumo run` into OUT/<town>-<po
 with --resume, so an interrupted table continues where it stopped and re-running one cell with
 the same seeds reproduces its rows exactly (same machine and versions; see NOTES.md on
 determinism). Writes OUT/routes.csv (all cells), OUT/summary.csv (mean ± std over seeds and the
-per-km columns), OUT/table.md laid out like the paper's table and OUT/ds_per_route.png.
+per-km columns), OUT/table.md laid out like the paper's table and OUT/ds_per_route.png, and the
+latency table (the paper's Table 6: FutureX Instant, Thinking K = 2 and K = 4 at batch 1 on one
+thread, measured after the cells in the same invocation) as OUT/latency.csv and in table.md.
 """
 
 from __future__ import annotations
 
 import argparse
+import dataclasses
 from pathlib import Path
 
 from harness.report import RouteRow, read_route_rows, summarize, write_summary
@@ -22,7 +25,9 @@ from harness.run_command import RunRequest, run_suite
 DEFAULT_CELLS = "ltf:instant,futurex:instant,futurex:thinking,futurex:auto"
 PAPER_COLUMNS = ("Ped", "Veh", "Stat", "Red", "Stop", "OR", "Dev", "TO", "Block")
 LABELS = {("ltf", "instant"): "LTF", ("futurex", "instant"): "FutureX-Instant",
-          ("futurex", "thinking"): "FutureX-All", ("futurex", "auto"): "FutureX-Auto"}
+          ("futurex", "thinking"): "FutureX-All", ("futurex", "auto"): "FutureX-Auto",
+          ("futurex-k4", "instant"): "FutureX-Instant (K = 4)", ("futurex-k4", "thinking"): "FutureX-All (K = 4)",
+          ("futurex-k4", "auto"): "FutureX-Auto (K = 4)"}
 
 
 def _cell_dir(out: Path, town: str, policy: str, mode: str, k: int) -> Path:
@@ -38,7 +43,10 @@ def run_cells(towns: list[str], cells: list[tuple[str, str, int]], seeds: tuple[
             cell = _cell_dir(out, town, policy, mode, k)
             run_suite(RunRequest(routes=town, policy=policy, mode=mode, seeds=seeds, workers=workers, out=cell,
                                  resume=True, policy_kwargs=kwargs, quiet=False))
-            rows += [r for r in read_route_rows(cell / "routes.csv") if r.seed in seeds]
+            cell_rows = [r for r in read_route_rows(cell / "routes.csv") if r.seed in seeds]
+            if k != 2:  # the K ablation gets its own table rows
+                cell_rows = [dataclasses.replace(r, policy=f"{policy}-k{k}") for r in cell_rows]
+            rows += cell_rows
     return rows
 
 
@@ -60,6 +68,26 @@ def table_markdown(rows: list[RouteRow]) -> str:
             f"{per_km} | {'' if think != think else f'{100 * think:.1f}'} | "
             f"{float(rec['realtime_factor']):.1f} |")
     return "\n".join(lines) + "\n"
+
+
+def latency_table(calls: int) -> tuple[list[dict[str, object]], str]:
+    """FutureX planner latency per mode [ms] (harness.bench.bench_planner) -> (CSV rows, markdown)."""
+    import numpy as np
+
+    from harness.bench import bench_planner
+
+    ms = bench_planner(calls)
+    base = float(np.median(ms["planner_instant"]))
+    names = {"planner_instant": ("Instant", 2), "planner_thinking_k2": ("Thinking", 2),
+             "planner_thinking_k4": ("Thinking", 4)}
+    rows: list[dict[str, object]] = []
+    lines = ["| mode | K | median ms | p95 ms | × Instant |", "|---|---|---|---|---|"]
+    for key, (mode, k) in names.items():
+        med, p95 = float(np.median(ms[key])), float(np.percentile(ms[key], 95))
+        rows.append({"mode": mode, "K": k, "median_ms": round(med, 3), "p95_ms": round(p95, 3),
+                     "ratio_to_instant": round(med / base, 2)})
+        lines.append(f"| {mode} | {'-' if mode == 'Instant' else k} | {med:.2f} | {p95:.2f} | {med / base:.2f} |")
+    return rows, "\n".join(lines) + "\n"
 
 
 def plot_ds_per_route(rows: list[RouteRow], path: Path) -> None:
@@ -95,6 +123,7 @@ def main() -> int:
     p.add_argument("--cells", default=DEFAULT_CELLS, help="policy:mode[:k] list")
     p.add_argument("--workers", type=int, default=2)
     p.add_argument("--out", type=Path, default=Path("results/paper_table"))
+    p.add_argument("--latency-calls", type=int, default=300, help="planner calls per mode for the latency table")
     args = p.parse_args()
     cells = []
     for c in args.cells.split(","):
@@ -110,9 +139,17 @@ def main() -> int:
     for r in rows:
         append_route_row(combined, r)
     write_summary(args.out / "summary.csv", rows)
-    (args.out / "table.md").write_text(table_markdown(rows))
+    latency_rows, latency_md = latency_table(args.latency_calls)
+    import csv
+
+    with open(args.out / "latency.csv", "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(latency_rows[0]))
+        w.writeheader()
+        w.writerows(latency_rows)
+    text = table_markdown(rows) + "\nPlanner latency (batch 1, one thread, this machine):\n\n" + latency_md
+    (args.out / "table.md").write_text(text)
     plot_ds_per_route(rows, args.out / "ds_per_route.png")
-    print(table_markdown(rows))
+    print(text)
     return 0
 
 
