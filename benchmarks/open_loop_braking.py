@@ -22,7 +22,7 @@ from harness.bev import CH, BevSpec
 from harness.control import BRAKE_SPEED_MPS, target_speed
 from policies.futurex.data import split_by_route, unpack_bev
 from policies.futurex.policy import load_checkpoint
-from policies.futurex.train import Batcher, _cached_arrays, load_train_config
+from policies.futurex.train import Batcher, cached_arrays, load_train_config
 
 AHEAD_M = (2.5, 15.0)  # [m] the "leader close ahead" box, along the ego's heading
 HALF_WIDTH_M = 1.5  # [m] ... and across
@@ -46,7 +46,7 @@ def main() -> int:
     args = p.parse_args()
     torch.set_num_threads(1)
     cfg = load_train_config(args.config)
-    data = _cached_arrays(cfg)
+    data = cached_arrays(cfg)
     _train, val = split_by_route(data, cfg.val_fraction, cfg.seed)
     val = val[:: max(1, len(val) // args.max_frames)]
     expert = np.array([target_speed(w) for w in data.labels_clean[val]])  # [N] [m/s]

@@ -16,6 +16,7 @@ thread, measured after the cells in the same invocation) as OUT/latency.csv and 
 from __future__ import annotations
 
 import argparse
+import csv
 import dataclasses
 from pathlib import Path
 
@@ -140,8 +141,6 @@ def main() -> int:
         append_route_row(combined, r)
     write_summary(args.out / "summary.csv", rows)
     latency_rows, latency_md = latency_table(args.latency_calls)
-    import csv
-
     with open(args.out / "latency.csv", "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=list(latency_rows[0]))
         w.writeheader()

@@ -30,6 +30,11 @@ def _ego_frame(ego: EgoState, xy: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return d[:, 0] * c + d[:, 1] * s, -d[:, 0] * s + d[:, 1] * c
 
 
+def _arc_lengths(seg_len: np.ndarray) -> np.ndarray:
+    """Segment lengths float [P-1] -> arc length at each point of the path float [P] [m]."""
+    return np.concatenate([[0.0], np.cumsum(seg_len)])
+
+
 def _path_frame(path: np.ndarray, xy: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Points float [N, 2] -> (arc length along ``path`` [N], distance from it [N]) [m].
 
@@ -38,7 +43,7 @@ def _path_frame(path: np.ndarray, xy: np.ndarray) -> tuple[np.ndarray, np.ndarra
     """
     seg = np.diff(path, axis=0)  # [P-1, 2]
     seg_len = np.maximum(np.linalg.norm(seg, axis=1), 1e-9)  # [P-1]
-    cum = np.concatenate([[0.0], np.cumsum(seg_len)])  # [P]
+    cum = _arc_lengths(seg_len)  # [P]
     rel = xy[:, None, :] - path[None, :-1, :]  # [N, P-1, 2]
     u = np.clip((rel * seg[None]).sum(-1) / seg_len[None] ** 2, 0.0, 1.0)  # [N, P-1] position on each segment
     foot = path[None, :-1, :] + u[..., None] * seg[None]  # [N, P-1, 2]
@@ -55,11 +60,10 @@ def _corridor(ego: EgoState, xy: np.ndarray, path: np.ndarray | None) -> tuple[n
     """(distance ahead [N], lateral offset [N]) of points from the ego's corridor [m]: along the
     route ahead when given (so a turning ego looks round the corner, not straight over the
     kerb), else along the ego's heading."""
+    ahead, lat = _ego_frame(ego, xy)
     if path is None or len(path) < 2:
-        ahead, lat = _ego_frame(ego, xy)
         return ahead, np.abs(lat)
     arc, dist = _path_frame(path, xy)
-    ahead, lat = _ego_frame(ego, xy)
     close = (ahead > 0.0) & (ahead < 0.5 * ego.length + 1.0)  # right at the bumper: the heading decides
     return np.where(close, ahead, arc), np.where(close, np.minimum(np.abs(lat), dist), dist)
 
@@ -70,7 +74,7 @@ def _ego_course(ego: EgoState, t: np.ndarray, path: np.ndarray | None) -> tuple[
     v = max(ego.speed, COURSE_MIN_EGO_SPEED_MPS)
     if path is None or len(path) < 2:
         return ego.x + v * np.cos(ego.yaw) * t, ego.y + v * np.sin(ego.yaw) * t
-    cum = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(path, axis=0), axis=1))])  # [P]
+    cum = _arc_lengths(np.maximum(np.linalg.norm(np.diff(path, axis=0), axis=1), 1e-9))  # [P]
     s = np.minimum(v * t[:, 0], cum[-1])  # [S]
     return np.interp(s, cum, path[:, 0])[:, None], np.interp(s, cum, path[:, 1])[:, None]
 

@@ -29,7 +29,8 @@ SENSING_RADIUS_M = 60.0  # [m] actors reported around the ego (covers the 64 m B
 WARMUP_S = 5.0  # [s] background traffic runs this long before the ego is inserted
 START_CLEAR_RADIUS_M = 20.0  # [m] background vehicles this close to the ego's start are removed
 EGO_START_OFFSET_POINTS = 3  # [route points = m] the ego's centre starts this far along the route
-GUARD_PATH_M = 60  # [m] route ahead the autopilot's guard watches (>= 4 s at the fastest limit)
+GUARD_PATH_M = 60  # [m] route ahead the autopilot's guard watches: 4 s at up to 15 m/s; faster (town05's
+#                    22.2 m/s ring) its predicted course stops at the path's end
 EGO_AUTOPILOT_DECEL = 6.0  # [m/s^2] comfortable-hard braking of the autopilot ego
 CROSSING_SCENARIO_PREFIXES = ("scn_runner", "scn_cross")  # scenario cars that break the rules across the ego's path
 CONTINUATION_EDGES = 3  # edges appended to the ego's SUMO route beyond the route's end
@@ -295,10 +296,10 @@ class World:
         crossers = {v for v in self.scenario_vehicles if v.startswith(CROSSING_SCENARIO_PREFIXES)}
         scripted = self.scenario_persons | crossers
         path = None
-        if self._guard_tracker is not None and self._route is not None:
+        if self._guard_tracker is not None:
             self._guard_tracker.update(snap.ego)
             i = self._guard_tracker.index
-            path = self._route.points[i: i + GUARD_PATH_M + 1]  # [P, 2] the route ahead [m]
+            path = self._guard_tracker.route.points[i: i + GUARD_PATH_M + 1]  # [P, 2] the route ahead [m]
         hazard = autopilot_hazard(snap.ego, snap.pedestrians, scripted, snap.obstacles, snap.vehicles, path)
         if hazard != self._autopilot_held:
             self.sim.vehicle.setSpeed(EGO_ID, 0.0 if hazard else -1.0)

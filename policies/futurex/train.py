@@ -80,7 +80,7 @@ def load_train_config(path: Path | None, overrides: dict[str, Any] | None = None
     return TrainConfig(**raw)
 
 
-def _cached_arrays(cfg: TrainConfig) -> DatasetArrays:
+def cached_arrays(cfg: TrainConfig) -> DatasetArrays:
     """Render the dataset once per set of episodes (cached as .npz beside the episodes)."""
     root = Path(cfg.data_root)
     paths = [p for p in sorted(root.glob("*/*.npz")) if str(load_meta(p).get("status", "")).startswith("Completed")]
@@ -193,7 +193,7 @@ def train(cfg: TrainConfig) -> Path:
     rng = np.random.default_rng(cfg.seed)
     torch.set_num_threads(cfg.threads)
     device = torch.device(cfg.device)
-    data = _cached_arrays(cfg)
+    data = cached_arrays(cfg)
     model_cfg = FutureXConfig.from_dict(cfg.model | {"world_model": cfg.kind == "futurex"})
     model = FutureX(model_cfg).to(device)
     train_idx, val_idx = split_by_route(data, cfg.val_fraction, cfg.seed)
