@@ -79,6 +79,15 @@ def build_parser() -> argparse.ArgumentParser:
     c.add_argument("--out", type=Path, default=Path("data/expert"))
     c.add_argument("--workers", type=int, default=None)
     c.add_argument("--every", type=int, default=10, help="[ticks] snapshot spacing stored (10 = 0.5 s)")
+    c.add_argument("--learner", default="", metavar="POLICY",
+                   help="DAgger collection: this policy drives between autopilot take-overs (e.g. futurex); "
+                        "only the autopilot's stretches give labels (default: the autopilot drives all)")
+    c.add_argument("--learner-mode", default="instant", choices=["instant", "thinking", "auto"])
+    c.add_argument("--learner-arg", action="append", type=_kv, default=[], metavar="KEY=VALUE",
+                   help="keyword argument for the learner's constructor (repeatable)")
+    c.add_argument("--learner-s", default="2,5", metavar="MIN,MAX",
+                   help="[s] learner window, uniform in MIN..MAX (default 2,5)")
+    c.add_argument("--expert-s", type=float, default=6.0, help="[s] autopilot window after each (default 6)")
     c.add_argument("--quiet", action="store_true")
 
     cmp = sub.add_parser("compare", help="exit 1 if a candidate run regressed against a reference routes.csv")

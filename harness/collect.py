@@ -4,8 +4,11 @@ from __future__ import annotations
 
 import argparse
 import sys
+from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
+from harness.dagger import HandoverSchedule
 from harness.jobs import JobResult, RouteJob
 from harness.runner import run_jobs
 from harness.suite import BUNDLED_SUITES_DIR, load_suite, resolve_suite_path
@@ -18,8 +21,24 @@ def default_training_suites() -> list[str]:
     return [str(p) for p in sorted(BUNDLED_SUITES_DIR.glob("train_*.yaml"))]
 
 
-def collect(suites: list[str], seeds: list[int], out: Path, workers: int, every: int, quiet: bool = False) -> list[Path]:
-    """Run every (suite, route, seed) with the autopilot; one .npz per episode under out/<suite>/."""
+@dataclass(frozen=True)
+class Learner:
+    """DAgger collection: who drives between the autopilot's take-overs, and when."""
+
+    policy: str  # built-in name or plug-in spec
+    mode: str = "instant"
+    kwargs: tuple[tuple[str, Any], ...] = ()
+    learner_s: tuple[float, float] = (2.0, 5.0)  # [s] learner window, uniform
+    expert_s: float = 6.0  # [s] autopilot window
+
+    def schedule(self, seed: int) -> HandoverSchedule:
+        return HandoverSchedule(self.learner_s[0], self.learner_s[1], self.expert_s, seed)
+
+
+def collect(suites: list[str], seeds: list[int], out: Path, workers: int, every: int, quiet: bool = False,
+            learner: Learner | None = None) -> list[Path]:
+    """Run every (suite, route, seed) with the autopilot (or, with ``learner``, the learner with
+    autopilot take-overs); one .npz per episode under out/<suite>/."""
     jobs = []
     for name in suites:
         suite = load_suite(name)
@@ -27,8 +46,13 @@ def collect(suites: list[str], seeds: list[int], out: Path, workers: int, every:
             resolve_route(suite, spec)  # fail early on bad input
         for seed in seeds:
             for spec in suite.routes:
-                jobs.append(RouteJob(str(resolve_suite_path(name)), spec.id, seed, "autopilot", "auto", "longest6",
-                                     collect_dir=str(out / suite.name), collect_every=every))
+                if learner is None:
+                    jobs.append(RouteJob(str(resolve_suite_path(name)), spec.id, seed, "autopilot", "auto", "longest6",
+                                         collect_dir=str(out / suite.name), collect_every=every))
+                else:
+                    jobs.append(RouteJob(str(resolve_suite_path(name)), spec.id, seed, learner.policy, learner.mode,
+                                         "longest6", policy_kwargs=learner.kwargs, collect_dir=str(out / suite.name),
+                                         collect_every=every, handover=learner.schedule(seed)))
     todo = [j for j in jobs if not (Path(j.collect_dir) / f"{j.route_id}_seed{j.seed}.npz").is_file()]
     from tqdm import tqdm
 
@@ -54,8 +78,17 @@ def collect_command(args: argparse.Namespace) -> int:
     from harness.cli import _default_workers
 
     suites = [s for s in args.routes.split(",") if s] if args.routes else default_training_suites()
+    learner = None
+    if args.learner:
+        try:
+            lo, hi = (float(v) for v in args.learner_s.split(","))
+            HandoverSchedule(lo, hi, args.expert_s)
+        except ValueError as exc:
+            print(f"error: --learner-s {args.learner_s!r} / --expert-s {args.expert_s!r}: {exc}", file=sys.stderr)
+            return 2
+        learner = Learner(args.learner, args.learner_mode, tuple(args.learner_arg), (lo, hi), args.expert_s)
     paths = collect(suites, args.seeds, args.out, _default_workers() if args.workers is None else args.workers,
-                    args.every, args.quiet)
+                    args.every, args.quiet, learner)
     size = sum(p.stat().st_size for p in paths)
     print(f"{len(paths)} episodes, {size / 1e6:.1f} MB under {args.out}")
     return 0

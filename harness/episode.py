@@ -14,6 +14,7 @@ from harness.api import Observation, Plan, PlanError, Policy, RouteInfo
 from harness.bev import CHANNELS, BevRenderer
 from harness.control import Controller, bicycle_step, reproject_waypoints
 from harness.criteria import Criteria
+from harness.dagger import HandoverSchedule, expert_drives
 from harness.observation import RouteTracker
 from harness.records import EgoState, InfractionEvent, Snapshot
 from harness.report import STATUS_COMPLETED, TERMINATION_STATUS
@@ -30,6 +31,7 @@ class WorldLike(Protocol):
     def apply_ego(self, s: EgoState) -> None: ...
     def step(self) -> None: ...
     def steer_noise(self, t: float) -> float: ...
+    def handover(self, controlled: bool, route_index: int) -> bool: ...
 
 
 class PlannerFailure(RuntimeError):
@@ -42,6 +44,7 @@ class EpisodeConfig:
     plan_every: int = 2  # [ticks]
     keep_snapshots: bool = False  # keep every snapshot in the log (data collection)
     record_frames: bool = False  # keep (bev, plan) per planning tick (videos)
+    handover: HandoverSchedule | None = None  # DAgger collection: the autopilot takes over at times
 
 
 @dataclass
@@ -60,6 +63,7 @@ class EpisodeLog:
     ego_track: list[tuple[float, float, float, float, float]] = field(default_factory=list)  # (t, x, y, yaw, v)
     plan_modes: list[str] = field(default_factory=list)
     planner_ms: list[float] = field(default_factory=list)
+    expert_ticks: list[bool] = field(default_factory=list)  # per tick: SUMO's driver drove the ego (handover)
     snapshots: list[Snapshot] = field(default_factory=list)
     frames: list[tuple[float, np.ndarray, Plan]] = field(default_factory=list)  # (t, bit-packed BEV, plan)
 
@@ -94,6 +98,10 @@ def run_episode(world: WorldLike, policy: Policy, route: Route, criteria: Criter
     plan: Plan | None = None
     plan_pose: EgoState | None = None  # ego state the current plan was made at
     max_ticks = int(math.ceil((route.time_limit_s + TIME_LIMIT_MARGIN_S) / cfg.step_length))
+    switches = None
+    if cfg.handover is not None and controlled:
+        switches = cfg.handover.switch_times(route.time_limit_s + TIME_LIMIT_MARGIN_S)  # [S] [s]
+    expert = not controlled  # who drives now: SUMO's driver model (True) or the policy via the controller
     try:
         ego = world.insert_ego(route, controlled)
         policy.reset(info)
@@ -108,8 +116,16 @@ def run_episode(world: WorldLike, policy: Policy, route: Route, criteria: Criter
             if criteria.termination is not None:
                 break
             tracker.update(ego)
-            if controlled:
-                if tick % cfg.plan_every == 0:
+            if switches is not None and expert_drives(switches, snap.t) != expert:
+                # the new controlled flag is the old `expert`; refused off the route: try next tick
+                if world.handover(expert, tracker.index):
+                    expert = not expert
+                    if not expert:  # the policy takes over: plan now, from a fresh controller
+                        plan = None
+                        controller.reset()
+            log.expert_ticks.append(expert)
+            if not expert:
+                if plan is None or tick % cfg.plan_every == 0:
                     obs = _observe(snap, tracker, renderer, history)
                     t0 = time.perf_counter()
                     plan = _ask(policy, obs)

@@ -8,7 +8,7 @@ from __future__ import annotations
 import functools
 import hashlib
 import math
-from dataclasses import dataclass, field
+from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -16,6 +16,7 @@ import numpy as np
 
 from harness.bev import BevRenderer, BevSpec
 from harness.criteria import Criteria
+from harness.dagger import HandoverSchedule, expert_steps
 from harness.episode import EpisodeConfig, EpisodeLog, route_info, run_episode
 from harness.records import InfractionEvent
 from harness.report import RouteRow
@@ -43,6 +44,7 @@ class RouteJob:
     planner_process: bool = False  # run the policy in its own process (harness.planner.RemotePolicy)
     planner_timeout_s: float = 1.0  # [s] per plan() call, planner process only (SPEC §9)
     planner_stats_csv: str = ""  # when set (planner process): append this run's planner timing there
+    handover: HandoverSchedule | None = None  # DAgger collection: the autopilot takes over at times
 
     @property
     def key(self) -> tuple[str, int, str, str]:
@@ -133,7 +135,7 @@ def execute_job(job: RouteJob, world_factory: Any = None) -> JobResult:
     route = _route(job.suite_path, job.route_id)
     smap, renderer = _map_and_renderer(str(suite.network), str(suite.poly) if suite.poly else None)
     cfg = EpisodeConfig(suite.step_length, suite.plan_every, job.keep_snapshots or bool(job.collect_dir),
-                        job.record_frames)
+                        job.record_frames, job.handover)
     info = route_info(route, suite.name, job.seed)
     criteria = Criteria(route, smap)
     sumo_version = ""
@@ -169,6 +171,11 @@ def _save_collected(job: RouteJob, suite: Suite, route: Route, log: EpisodeLog, 
             "status": row.status, "DS": row.DS, "RC": row.RC, "harness_version": harness_version()}
     path = Path(job.collect_dir) / f"{job.route_id}_seed{job.seed}.npz"
     extra = {"route_points": route.points, "route_commands": route.commands}  # [M, 2] [m], int8 [M]
+    if job.handover is not None:  # which saved steps the autopilot drove: only those give labels
+        meta["handover"] = asdict(job.handover) | {"mode": job.mode, "policy_kwargs": dict(job.policy_kwargs)}
+        ticks = np.zeros(len(log.snapshots), dtype=bool)  # [N] the last tick (termination) drives nothing
+        ticks[: len(log.expert_ticks)] = log.expert_ticks
+        extra["expert_step"] = expert_steps(ticks, job.collect_every)  # bool [F], F = saved snapshots
     save_episode(path, log.snapshots[:: job.collect_every], meta, extra)
     log.snapshots.clear()
 

@@ -38,6 +38,8 @@ SUMO_PED_LENGTH_M = 0.215  # [m] SUMO's DEFAULT_PEDTYPE
 SUMO_PED_WIDTH_M = 0.478  # [m]
 SUMO_SPEED_MODE_MOVED = 32  # SPEC §6 / NOTES: speed mode for an externally moved ego
 SUMO_LANE_CHANGE_MODE_OFF = 0
+SUMO_SPEED_MODE_DEFAULT = 31  # SUMO's own: all safe-speed and right-of-way checks on
+SUMO_LANE_CHANGE_MODE_DEFAULT = 1621  # SUMO's own lane-change mode
 SUMO_EGO_SPEED_FACTOR = 2.0  # lets the moved ego exceed the lane limit without SUMO clamping its speed
 SUMO_COLLISION_SLACK_M = 1.0  # [m] a SUMO-reported ego collision needs the two boxes' circles this close
 
@@ -160,6 +162,7 @@ class World:
         self._sumo_edges = list(route.edges) + self._continuation(route.edges[-1])
         self.sim.route.add("ego_route", self._sumo_edges)
         self.sim.vehicle.add(EGO_ID, "ego_route", typeID=EGO_TYPE, departSpeed="0", departPos="base", arrivalPos="max")
+        self._sumo_speed_factor = float(self.sim.vehicle.getSpeedFactor(EGO_ID))  # the autopilot's own
         self._ego = EgoState(cx, cy, yaw0, 0.0)
         self._move_ego(self._ego)
         if controlled:
@@ -180,6 +183,41 @@ class World:
 
             self.director = ScenarioDirector(self, route, self._scenario_specs, np.random.default_rng(self.cfg.seed + 1))
         return self._ego
+
+    def handover(self, controlled: bool, route_index: int) -> bool:
+        """Change mid-episode who drives the ego (DAgger collection, harness.dagger).
+
+        ``controlled=False`` hands the ego, where the harness left it and at its speed, to SUMO's
+        driver model with the autopilot's guard (watching the route from ``route_index`` on);
+        ``controlled=True`` takes it back where SUMO left it. Returns False, changing nothing,
+        when SUMO cannot take the ego here (it is mapped to an edge off its route).
+        """
+        if controlled == self.controlled:
+            return True
+        assert self._route is not None, "handover needs an inserted ego"
+        v = self.sim.vehicle
+        if not controlled:
+            edge = v.getRoadID(EGO_ID)
+            if not edge or (not edge.startswith(":") and edge not in self._sumo_edges):
+                return False
+            self._keep_route()
+            v.setSpeedMode(EGO_ID, SUMO_SPEED_MODE_DEFAULT)
+            v.setLaneChangeMode(EGO_ID, SUMO_LANE_CHANGE_MODE_DEFAULT)
+            v.setSpeedFactor(EGO_ID, self._sumo_speed_factor)
+            v.setSpeed(EGO_ID, -1.0)
+            self._guard_tracker = RouteTracker(self._route, index=int(route_index))
+            self._autopilot_held = False
+            self.controlled = False
+            return True
+        v.setSpeed(EGO_ID, -1.0)  # release a guard hold
+        self._autopilot_held = False
+        self._guard_tracker = None
+        self._ego = self._read_ego()
+        v.setSpeedMode(EGO_ID, SUMO_SPEED_MODE_MOVED)
+        v.setLaneChangeMode(EGO_ID, SUMO_LANE_CHANGE_MODE_OFF)
+        v.setSpeedFactor(EGO_ID, SUMO_EGO_SPEED_FACTOR)
+        self.controlled = True
+        return True
 
     def steer_noise(self, t: float) -> float:
         """[rad] steering disturbance of the control_loss scenario at time t (0 otherwise)."""

@@ -63,10 +63,35 @@ class DatasetArrays:
     aug: FrameInputs | None  # per frame, augmented copy (None without augmentation)
     labels_clean: np.ndarray  # float32 [N, T, 3] expert future in the clean ego frame
     labels_aug: np.ndarray | None  # float32 [N, T, 3] in the augmented frame
-    valid: np.ndarray  # bool [N]: frame f has history and T future frames
+    valid: np.ndarray  # bool [N]: frame f has history and T future frames, and label_ok
     episode: np.ndarray  # int32 [N] episode index of each frame
     route_key: list[str]  # per episode "suite/route_id"
     channels: int
+    label_ok: np.ndarray | None = None  # bool [N]: the expert drove the T steps after f (None: all did)
+    episode_root: np.ndarray | None = None  # int [E]: which dataset of concat_arrays each episode came from
+
+
+def usable_episode(meta: dict[str, Any]) -> bool:
+    """Train on this episode? Autopilot episodes only when completed (a deviated or blocked expert
+    run may hold a SUMO teleport of the background); DAgger episodes (meta "handover") always, as
+    their labels come only from the autopilot's stretches, whatever the learner did in between."""
+    return "handover" in meta or str(meta.get("status", "")).startswith("Completed")
+
+
+def label_ok_frames(expert_step: np.ndarray | None, n: int, horizon: int) -> np.ndarray:
+    """bool [n]: the motion over steps f … f+T−1 (saved frame f to f+T) was all the expert's.
+
+    expert_step: bool [n] (DAgger episodes, harness.dagger.expert_steps) or None (autopilot
+    episodes: every step is the expert's). Frames without T later frames are False.
+    """
+    ok = np.ones(n, dtype=bool) if expert_step is None else np.asarray(expert_step, dtype=bool)[:n]
+    if len(ok) < n:
+        ok = np.concatenate([ok, np.zeros(n - len(ok), dtype=bool)])
+    c = np.concatenate([[0], np.cumsum(~ok)])  # [n+1] non-expert steps before each index
+    f = np.arange(n)
+    has_future = f + horizon < n
+    end = np.minimum(f + horizon, n)
+    return has_future & (c[end] - c[f] == 0)
 
 
 def _route_from(points: np.ndarray, commands: np.ndarray, route_id: str) -> Route:
@@ -121,15 +146,16 @@ def _episode_arrays(path: Path, renderer_for: dict[str, BevRenderer], cfg: DataC
         out["cmd"].append(np.int64(tracker.command()))
         valid[f] = f + T < n  # the first frames have no history, as the first observation of an episode
     arrays = {k: np.stack(v) for k, v in out.items() if v}
-    arrays["valid"] = valid
+    arrays["label_ok"] = label_ok_frames(extra.get("expert_step"), n, T)
+    arrays["valid"] = valid & arrays["label_ok"]
     return arrays, f"{meta['suite']}/{meta['route_id']}"
 
 
 def build_arrays(cfg: DataConfig, episodes: Sequence[Path] | None = None, progress: bool = True) -> DatasetArrays:
     """Render every collected frame once (plus its augmented copy)."""
     paths = list(episodes) if episodes is not None else sorted(cfg.root.glob("*/*.npz"))
-    if cfg.only_completed:  # a deviated or blocked expert run may hold a SUMO teleport: no labels from it
-        paths = [p for p in paths if str(load_meta(p).get("status", "")).startswith("Completed")]
+    if cfg.only_completed:
+        paths = [p for p in paths if usable_episode(load_meta(p))]
     if not paths:
         raise FileNotFoundError(f"no collected episodes under {cfg.root} (run `futurex-sumo collect` first)")
     rng = np.random.default_rng(cfg.seed)
@@ -152,7 +178,32 @@ def build_arrays(cfg: DataConfig, episodes: Sequence[Path] | None = None, progre
     clean = FrameInputs(cat("bev"), cat("speed"), cat("tp"), cat("cmd"))
     aug = FrameInputs(cat("bev_a"), cat("speed"), cat("tp_a"), cat("cmd")) if cfg.augment else None
     return DatasetArrays(clean, aug, cat("lab"), cat("lab_a") if cfg.augment else None, cat("valid"),
-                         np.concatenate(ep_idx), keys, channels=len(CHANNELS))
+                         np.concatenate(ep_idx), keys, channels=len(CHANNELS), label_ok=cat("label_ok"))
+
+
+def concat_arrays(parts: Sequence[DatasetArrays]) -> DatasetArrays:
+    """One dataset from several (e.g. autopilot and DAgger roots); episode indices are offset."""
+    if len({p.channels for p in parts}) != 1:
+        raise ValueError(f"concat_arrays: datasets have different BEV channel counts {[p.channels for p in parts]}")
+
+    def cat(get: Any) -> np.ndarray:
+        return np.concatenate([get(p) for p in parts])
+
+    def inputs(which: str) -> FrameInputs:
+        return FrameInputs(cat(lambda p: getattr(p, which).bev), cat(lambda p: getattr(p, which).speed),
+                           cat(lambda p: getattr(p, which).target_point), cat(lambda p: getattr(p, which).command))
+
+    offsets = np.cumsum([0] + [len(p.route_key) for p in parts[:-1]])
+    augmented = all(p.aug is not None and p.labels_aug is not None for p in parts)
+    return DatasetArrays(
+        clean=inputs("clean"), aug=inputs("aug") if augmented else None,
+        labels_clean=cat(lambda p: p.labels_clean), labels_aug=cat(lambda p: p.labels_aug) if augmented else None,
+        valid=cat(lambda p: p.valid),
+        episode=np.concatenate([p.episode + o for p, o in zip(parts, offsets)]).astype(np.int32),
+        route_key=[k for p in parts for k in p.route_key], channels=parts[0].channels,
+        label_ok=cat(lambda p: p.label_ok if p.label_ok is not None else np.ones(len(p.valid), bool)),
+        episode_root=np.concatenate([np.full(len(p.route_key), i, np.int32) for i, p in enumerate(parts)]),
+    )
 
 
 def split_by_route(data: DatasetArrays, val_fraction: float, seed: int) -> tuple[np.ndarray, np.ndarray]:

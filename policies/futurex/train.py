@@ -25,14 +25,16 @@ from policies.futurex.data import (
     DatasetArrays,
     FrameInputs,
     build_arrays,
+    concat_arrays,
     split_by_route,
     thin_standing,
     unpack_bev,
+    usable_episode,
     valid_frames,
 )
 from policies.futurex.losses import futurex_loss, ltf_loss, traj_l1
 from policies.futurex.model import FutureX, FutureXConfig
-from policies.futurex.policy import save_checkpoint
+from policies.futurex.policy import load_checkpoint, save_checkpoint
 
 
 @dataclass(frozen=True)
@@ -57,10 +59,18 @@ class TrainConfig:
     refine_all_weight: float = 0.25  # β: + β·mean(e_ref) over ALL rows (0 = SPEC §10 exactly; see README)
     keep_standing: float = 0.25  # share of "expert stands still all horizon" samples kept (see data.thin_standing)
     samples_per_epoch: int = 0  # 0 = every training sample once per epoch; else a random subset of this size
+    extra_data_roots: tuple[str, ...] = ()  # more collected roots (e.g. data/dagger), appended to data_root
+    init_weights: str = ""  # fine-tune this checkpoint (.pt with its manifest) instead of a fresh model
+    extra_share: float = 0.0  # share of each epoch's samples drawn from extra_data_roots (0 = uniform over all)
 
     def __post_init__(self) -> None:
         if self.kind not in ("futurex", "ltf"):
             raise ValueError(f"train config field 'kind' must be 'futurex' or 'ltf', got {self.kind!r}")
+        object.__setattr__(self, "extra_data_roots", tuple(str(r) for r in self.extra_data_roots))
+        if not 0.0 <= self.extra_share < 1.0:
+            raise ValueError(f"train config field 'extra_share' must be in [0, 1), got {self.extra_share!r}")
+        if self.extra_share > 0.0 and not (self.extra_data_roots and self.samples_per_epoch):
+            raise ValueError("train config field 'extra_share' needs 'extra_data_roots' and 'samples_per_epoch'")
         if self.batch_size < 1 or self.epochs < 1:
             raise ValueError("train config fields 'batch_size' and 'epochs' must be >= 1")
 
@@ -80,26 +90,47 @@ def load_train_config(path: Path | None, overrides: dict[str, Any] | None = None
     return TrainConfig(**raw)
 
 
-def cached_arrays(cfg: TrainConfig) -> DatasetArrays:
-    """Render the dataset once per set of episodes (cached as .npz beside the episodes)."""
-    root = Path(cfg.data_root)
-    paths = [p for p in sorted(root.glob("*/*.npz")) if str(load_meta(p).get("status", "")).startswith("Completed")]
+def _root_arrays(root: Path, cfg: TrainConfig) -> DatasetArrays:
+    """One root's episodes, rendered once per set of episodes (cached as .npz beside them)."""
+    paths = [p for p in sorted(root.glob("*/*.npz")) if usable_episode(load_meta(p))]
     if not paths:
         raise FileNotFoundError(f"no collected episodes under {root}: run `futurex-sumo collect` first")
     key = hashlib.sha256("\n".join(f"{p}:{p.stat().st_size}" for p in paths).encode()).hexdigest()[:12]
     cache = root / f"dataset_{key}.npz"
+    horizon = int(cfg.model.get("horizon", 8))
     if cache.is_file():
         with np.load(cache, allow_pickle=False) as d:
+            label_ok = d["label_ok"] if "label_ok" in d.files else None  # caches of autopilot-only roots lack it
+            valid = valid_frames(d["episode"], horizon)
             return DatasetArrays(
                 FrameInputs(d["bev"], d["speed"], d["tp"], d["cmd"]),
                 FrameInputs(d["bev_a"], d["speed"], d["tp_a"], d["cmd"]),
-                d["lab"], d["lab_a"], valid_frames(d["episode"], cfg.model.get("horizon", 8)), d["episode"], [str(k) for k in d["route_key"]], int(d["channels"]))
-    data = build_arrays(DataConfig(root, augment=True, seed=cfg.seed), paths)
-    assert data.aug is not None and data.labels_aug is not None
+                d["lab"], d["lab_a"], valid if label_ok is None else valid & label_ok, d["episode"],
+                [str(k) for k in d["route_key"]], int(d["channels"]), label_ok)
+    data = build_arrays(DataConfig(root, horizon=horizon, augment=True, seed=cfg.seed), paths)
+    assert data.aug is not None and data.labels_aug is not None and data.label_ok is not None
     np.savez(cache, bev=data.clean.bev, speed=data.clean.speed, tp=data.clean.target_point, cmd=data.clean.command,
              bev_a=data.aug.bev, tp_a=data.aug.target_point, lab=data.labels_clean, lab_a=data.labels_aug,
-             valid=data.valid, episode=data.episode, route_key=np.array(data.route_key), channels=data.channels)
+             valid=data.valid, episode=data.episode, route_key=np.array(data.route_key), channels=data.channels,
+             label_ok=data.label_ok)
     return data
+
+
+def cached_arrays(cfg: TrainConfig) -> DatasetArrays:
+    """``data_root``'s episodes, then those of every ``extra_data_roots`` entry, as one dataset."""
+    parts = [_root_arrays(Path(r), cfg) for r in (cfg.data_root, *cfg.extra_data_roots)]
+    return parts[0] if len(parts) == 1 else concat_arrays(parts)
+
+
+def _init_model(cfg: TrainConfig, model_cfg: FutureXConfig, device: torch.device) -> FutureX:
+    """A fresh model, or (``init_weights``) the checkpoint to fine-tune, whose config must match."""
+    if not cfg.init_weights:
+        return FutureX(model_cfg).to(device)
+    model, got, _ = load_checkpoint(cfg.init_weights)
+    if got != model_cfg:
+        raise ValueError(f"train config field 'init_weights': {cfg.init_weights} has model config {got}, "
+                         f"this training builds {model_cfg}")
+    return model.train().to(device)
 
 
 class Batcher:
@@ -195,7 +226,7 @@ def train(cfg: TrainConfig) -> Path:
     device = torch.device(cfg.device)
     data = cached_arrays(cfg)
     model_cfg = FutureXConfig.from_dict(cfg.model | {"world_model": cfg.kind == "futurex"})
-    model = FutureX(model_cfg).to(device)
+    model = _init_model(cfg, model_cfg, device)
     train_idx, val_idx = split_by_route(data, cfg.val_fraction, cfg.seed)
     if cfg.keep_standing < 1.0:
         train_idx = thin_standing(data, train_idx, cfg.keep_standing, cfg.seed)
@@ -205,16 +236,25 @@ def train(cfg: TrainConfig) -> Path:
     out_dir = Path(cfg.out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     csv_path, png_path = out_dir / f"{cfg.name}_losses.csv", out_dir / f"{cfg.name}_curves.png"
-    print(f"{cfg.name}: {len(train_idx)} train / {len(val_idx)} val samples, "
+    extra = np.zeros(len(train_idx), dtype=bool)  # [N_train] sample from an extra root (DAgger)
+    if data.episode_root is not None:
+        extra = data.episode_root[data.episode[train_idx]] > 0
+    print(f"{cfg.name}: {len(train_idx)} train ({int(extra.sum())} from extra roots) / {len(val_idx)} val samples, "
           f"{sum(p.numel() for p in model.parameters())} parameters", file=sys.stderr)
     t0 = time.perf_counter()
     rows: list[dict[str, float]] = []
     from tqdm import tqdm
 
     for epoch in range(1, cfg.epochs + 1):
-        perm = rng.permutation(train_idx)
-        if cfg.samples_per_epoch:
-            perm = perm[: cfg.samples_per_epoch]
+        if cfg.extra_share > 0.0:
+            n_extra = int(round(cfg.extra_share * cfg.samples_per_epoch))
+            perm = rng.permutation(np.concatenate([
+                rng.choice(train_idx[extra], n_extra, replace=n_extra > int(extra.sum())),
+                rng.permutation(train_idx[~extra])[: cfg.samples_per_epoch - n_extra]]))
+        else:
+            perm = rng.permutation(train_idx)
+            if cfg.samples_per_epoch:
+                perm = perm[: cfg.samples_per_epoch]
         sums: dict[str, float] = {}
         steps = 0
         bar = tqdm(range(0, len(perm) - cfg.batch_size + 1, cfg.batch_size), desc=f"epoch {epoch}", file=sys.stderr,
@@ -252,7 +292,8 @@ def train(cfg: TrainConfig) -> Path:
             w.writeheader()
             w.writerows(rows)
         _plot(csv_path, png_path)
-        manifest = {"training_data": {"root": cfg.data_root, "episodes": len(data.route_key),
+        manifest = {"training_data": {"root": cfg.data_root, "extra_roots": list(cfg.extra_data_roots),
+                                      "init_weights": cfg.init_weights, "episodes": len(data.route_key),
                                       "train_samples": int(len(train_idx)), "val_samples": int(len(val_idx))},
                     "epochs": epoch, "train_config": dataclasses.asdict(cfg)}
         save_checkpoint(out_dir / f"{cfg.name}_epoch{epoch}.pt", model, model_cfg, manifest)

@@ -1,0 +1,16 @@
+# The ltf baseline fine-tuned the same way as futurex_k2_dagger.yaml, on DAgger data of its own:
+#   futurex-sumo collect --seeds 100,101 --learner ltf --out data/dagger_ltf
+name: ltf_dagger
+kind: ltf
+data_root: data/expert
+extra_data_roots: [data/dagger_ltf]
+extra_share: 0.5
+init_weights: policies/futurex/weights/ltf.pt
+model: {}
+epochs: 12
+samples_per_epoch: 12000
+max_minutes: 40
+batch_size: 64
+lr: 0.0001
+threads: 1
+seed: 0
