@@ -4,7 +4,11 @@
                                      [--cells ltf:instant,futurex:instant,futurex:thinking,futurex:auto]
                                      [--out results/paper_table]
 
-Each cell (town × policy × mode) is one `futurex-sumo run` into OUT/<town>-<policy>-<mode>[-k4]/
+A cell is policy:mode[:K[:WEIGHTS]]: K = 4 is the K ablation; WEIGHTS names a checkpoint in
+policies/futurex/weights/ other than the default (e.g. futurex:thinking:2:futurex_k2_dagger), and
+its rows are tagged policy "<policy>@<WEIGHTS>".
+
+Each cell (town × policy × mode) is one `futurex-sumo run` into OUT/<town>-<policy>-<mode>[-k4][-WEIGHTS]/
 with --resume, so an interrupted table continues where it stopped and re-running one cell with
 the same seeds reproduces its rows exactly (same machine and versions; see NOTES.md on
 determinism). Writes OUT/routes.csv (all cells), OUT/summary.csv (mean ± std over seeds and the
@@ -31,24 +35,52 @@ LABELS = {("ltf", "instant"): "LTF", ("futurex", "instant"): "FutureX-Instant",
           ("futurex-k4", "auto"): "FutureX-Auto (K = 4)"}
 
 
-def _cell_dir(out: Path, town: str, policy: str, mode: str, k: int) -> Path:
-    return out / f"{town}-{policy}-{mode}" if k == 2 else out / f"{town}-{policy}-{mode}-k{k}"
+@dataclasses.dataclass(frozen=True)
+class Cell:
+    policy: str  # futurex | ltf
+    mode: str  # instant | thinking | auto
+    k: int = 2  # CoT segments
+    weights: str = ""  # checkpoint stem in policies/futurex/weights ("" = the policy's default)
+
+    @staticmethod
+    def parse(text: str) -> Cell:
+        parts = text.split(":")
+        if not 2 <= len(parts) <= 4:
+            raise SystemExit(f"--cells: {text!r} is not policy:mode[:K[:WEIGHTS]]")
+        return Cell(parts[0], parts[1], int(parts[2]) if len(parts) > 2 else 2, parts[3] if len(parts) > 3 else "")
+
+    def dir(self, out: Path, town: str) -> Path:
+        name = f"{town}-{self.policy}-{self.mode}" + (f"-k{self.k}" if self.k != 2 else "")
+        return out / (name + (f"-{self.weights}" if self.weights else ""))
+
+    def kwargs(self) -> tuple[tuple[str, object], ...]:
+        from policies.futurex.policy import WEIGHTS_DIR
+
+        kw: tuple[tuple[str, object], ...] = (("k", self.k),) if self.policy == "futurex" and self.k != 2 else ()
+        return kw + ((("weights", str(WEIGHTS_DIR / f"{self.weights}.pt")),) if self.weights else ())
+
+    def tag(self) -> str:
+        """The policy name its table rows carry."""
+        return self.policy + (f"-k{self.k}" if self.k != 2 else "") + (f"@{self.weights}" if self.weights else "")
 
 
-def run_cells(towns: list[str], cells: list[tuple[str, str, int]], seeds: tuple[int, ...], workers: int,
-              out: Path) -> list[RouteRow]:
+def run_cells(towns: list[str], cells: list[Cell], seeds: tuple[int, ...], workers: int, out: Path) -> list[RouteRow]:
     rows: list[RouteRow] = []
     for town in towns:
-        for policy, mode, k in cells:
-            kwargs: tuple[tuple[str, object], ...] = (("k", k),) if policy == "futurex" and k != 2 else ()
-            cell = _cell_dir(out, town, policy, mode, k)
-            run_suite(RunRequest(routes=town, policy=policy, mode=mode, seeds=seeds, workers=workers, out=cell,
-                                 resume=True, policy_kwargs=kwargs, quiet=False))
-            cell_rows = [r for r in read_route_rows(cell / "routes.csv") if r.seed in seeds]
-            if k != 2:  # the K ablation gets its own table rows
-                cell_rows = [dataclasses.replace(r, policy=f"{policy}-k{k}") for r in cell_rows]
-            rows += cell_rows
+        for c in cells:
+            cell = c.dir(out, town)
+            run_suite(RunRequest(routes=town, policy=c.policy, mode=c.mode, seeds=seeds, workers=workers, out=cell,
+                                 resume=True, policy_kwargs=c.kwargs(), quiet=False))
+            rows += [dataclasses.replace(r, policy=c.tag()) for r in read_route_rows(cell / "routes.csv")
+                     if r.seed in seeds]
     return rows
+
+
+def _label(policy: str, mode: str) -> str:
+    """The paper's method name; a non-default checkpoint is named in brackets."""
+    base, _, weights = policy.partition("@")
+    label = LABELS.get((base, mode), f"{base} {mode}")
+    return f"{label} [{weights}]" if weights else label
 
 
 def _pm(mean: float, std: float, digits: int) -> str:
@@ -60,7 +92,7 @@ def table_markdown(rows: list[RouteRow]) -> str:
     lines = ["| town | method | DS ↑ | RC ↑ | IS ↑ | " + " | ".join(PAPER_COLUMNS) + " | think % | RTF |",
              "|---|---|---|---|---|" + "---|" * len(PAPER_COLUMNS) + "---|---|"]
     for rec in summarize(rows):
-        label = LABELS.get((str(rec["policy"]), str(rec["mode"])), f"{rec['policy']} {rec['mode']}")
+        label = _label(str(rec["policy"]), str(rec["mode"]))
         per_km = " | ".join(f"{float(rec[c]):.2f}" for c in PAPER_COLUMNS)
         think = float(rec["think_ratio"])
         lines.append(
@@ -106,7 +138,7 @@ def plot_ds_per_route(rows: list[RouteRow], path: Path) -> None:
     for j, (policy, mode) in enumerate(kinds):
         means = [np.mean([r.DS for r in rows if (r.suite, r.route_id) == key and (r.policy, r.mode) == (policy, mode)]
                          or [np.nan]) for key in routes]
-        ax.bar(np.arange(len(routes)) + j * width, means, width, label=LABELS.get((policy, mode), f"{policy} {mode}"))
+        ax.bar(np.arange(len(routes)) + j * width, means, width, label=_label(policy, mode))
     ax.set_xticks(np.arange(len(routes)) + 0.4 - width / 2, [rid for _, rid in routes], rotation=45, ha="right")
     ax.set_ylabel("DS (mean over seeds)")
     ax.set_ylim(0, 105)
@@ -126,10 +158,7 @@ def main() -> int:
     p.add_argument("--out", type=Path, default=Path("results/paper_table"))
     p.add_argument("--latency-calls", type=int, default=300, help="planner calls per mode for the latency table")
     args = p.parse_args()
-    cells = []
-    for c in args.cells.split(","):
-        parts = c.split(":")
-        cells.append((parts[0], parts[1], int(parts[2]) if len(parts) > 2 else 2))
+    cells = [Cell.parse(c) for c in args.cells.split(",")]
     seeds = tuple(int(s) for s in args.seeds.split(","))
     rows = run_cells(args.towns.split(","), cells, seeds, args.workers, args.out)
     args.out.mkdir(parents=True, exist_ok=True)

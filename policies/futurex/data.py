@@ -68,7 +68,7 @@ class DatasetArrays:
     route_key: list[str]  # per episode "suite/route_id"
     channels: int
     label_ok: np.ndarray | None = None  # bool [N]: the expert drove the T steps after f (None: all did)
-    episode_root: np.ndarray | None = None  # int [E]: which dataset of concat_arrays each episode came from
+    episode_root: np.ndarray | None = None  # int [E]: which root each episode came from (0 = data_root)
 
 
 def usable_episode(meta: dict[str, Any]) -> bool:
@@ -179,31 +179,6 @@ def build_arrays(cfg: DataConfig, episodes: Sequence[Path] | None = None, progre
     aug = FrameInputs(cat("bev_a"), cat("speed"), cat("tp_a"), cat("cmd")) if cfg.augment else None
     return DatasetArrays(clean, aug, cat("lab"), cat("lab_a") if cfg.augment else None, cat("valid"),
                          np.concatenate(ep_idx), keys, channels=len(CHANNELS), label_ok=cat("label_ok"))
-
-
-def concat_arrays(parts: Sequence[DatasetArrays]) -> DatasetArrays:
-    """One dataset from several (e.g. autopilot and DAgger roots); episode indices are offset."""
-    if len({p.channels for p in parts}) != 1:
-        raise ValueError(f"concat_arrays: datasets have different BEV channel counts {[p.channels for p in parts]}")
-
-    def cat(get: Any) -> np.ndarray:
-        return np.concatenate([get(p) for p in parts])
-
-    def inputs(which: str) -> FrameInputs:
-        return FrameInputs(cat(lambda p: getattr(p, which).bev), cat(lambda p: getattr(p, which).speed),
-                           cat(lambda p: getattr(p, which).target_point), cat(lambda p: getattr(p, which).command))
-
-    offsets = np.cumsum([0] + [len(p.route_key) for p in parts[:-1]])
-    augmented = all(p.aug is not None and p.labels_aug is not None for p in parts)
-    return DatasetArrays(
-        clean=inputs("clean"), aug=inputs("aug") if augmented else None,
-        labels_clean=cat(lambda p: p.labels_clean), labels_aug=cat(lambda p: p.labels_aug) if augmented else None,
-        valid=cat(lambda p: p.valid),
-        episode=np.concatenate([p.episode + o for p, o in zip(parts, offsets)]).astype(np.int32),
-        route_key=[k for p in parts for k in p.route_key], channels=parts[0].channels,
-        label_ok=cat(lambda p: p.label_ok if p.label_ok is not None else np.ones(len(p.valid), bool)),
-        episode_root=np.concatenate([np.full(len(p.route_key), i, np.int32) for i, p in enumerate(parts)]),
-    )
 
 
 def split_by_route(data: DatasetArrays, val_fraction: float, seed: int) -> tuple[np.ndarray, np.ndarray]:

@@ -25,7 +25,6 @@ from policies.futurex.data import (
     DatasetArrays,
     FrameInputs,
     build_arrays,
-    concat_arrays,
     split_by_route,
     thin_standing,
     unpack_bev,
@@ -90,36 +89,75 @@ def load_train_config(path: Path | None, overrides: dict[str, Any] | None = None
     return TrainConfig(**raw)
 
 
-def _root_arrays(root: Path, cfg: TrainConfig) -> DatasetArrays:
-    """One root's episodes, rendered once per set of episodes (cached as .npz beside them)."""
+_CACHE_FRAME_KEYS = ("bev", "speed", "tp", "cmd", "bev_a", "tp_a", "lab", "lab_a")  # per-frame arrays of a cache
+
+
+def _root_cache(root: Path, cfg: TrainConfig) -> tuple[Path, DatasetArrays | None]:
+    """One root's cache file (rendered once per set of episodes, beside them), and the freshly
+    rendered dataset when it had to be built (else None)."""
     paths = [p for p in sorted(root.glob("*/*.npz")) if usable_episode(load_meta(p))]
     if not paths:
         raise FileNotFoundError(f"no collected episodes under {root}: run `futurex-sumo collect` first")
     key = hashlib.sha256("\n".join(f"{p}:{p.stat().st_size}" for p in paths).encode()).hexdigest()[:12]
     cache = root / f"dataset_{key}.npz"
-    horizon = int(cfg.model.get("horizon", 8))
     if cache.is_file():
-        with np.load(cache, allow_pickle=False) as d:
-            label_ok = d["label_ok"] if "label_ok" in d.files else None  # caches of autopilot-only roots lack it
-            valid = valid_frames(d["episode"], horizon)
-            return DatasetArrays(
-                FrameInputs(d["bev"], d["speed"], d["tp"], d["cmd"]),
-                FrameInputs(d["bev_a"], d["speed"], d["tp_a"], d["cmd"]),
-                d["lab"], d["lab_a"], valid if label_ok is None else valid & label_ok, d["episode"],
-                [str(k) for k in d["route_key"]], int(d["channels"]), label_ok)
-    data = build_arrays(DataConfig(root, horizon=horizon, augment=True, seed=cfg.seed), paths)
+        return cache, None
+    data = build_arrays(DataConfig(root, horizon=int(cfg.model.get("horizon", 8)), augment=True, seed=cfg.seed), paths)
     assert data.aug is not None and data.labels_aug is not None and data.label_ok is not None
     np.savez(cache, bev=data.clean.bev, speed=data.clean.speed, tp=data.clean.target_point, cmd=data.clean.command,
              bev_a=data.aug.bev, tp_a=data.aug.target_point, lab=data.labels_clean, lab_a=data.labels_aug,
              valid=data.valid, episode=data.episode, route_key=np.array(data.route_key), channels=data.channels,
              label_ok=data.label_ok)
-    return data
+    return cache, data
+
+
+def load_caches(caches: list[Path], horizon: int) -> DatasetArrays:
+    """Dataset caches (one per root) as one dataset, in order; episode indices are offset and
+    ``episode_root`` says which cache each episode came from. Reads one array of one file at a
+    time into preallocated outputs, so memory peaks at the result plus one root's largest array
+    (the 5.8 GB autopilot cache is never held twice)."""
+    files = [np.load(c, allow_pickle=False) for c in caches]
+    try:
+        channels = {int(f["channels"]) for f in files}
+        if len(channels) != 1:
+            raise ValueError(f"dataset caches {[str(c) for c in caches]} have different BEV channel counts {channels}")
+        episodes = [f["episode"] for f in files]
+        n = [len(e) for e in episodes]
+
+        def cat(key: str) -> np.ndarray:
+            first = files[0][key]
+            out = np.empty((sum(n), *first.shape[1:]), dtype=first.dtype)
+            out[: n[0]] = first
+            del first
+            o = n[0]
+            for f, k in zip(files[1:], n[1:]):
+                out[o:o + k] = f[key]
+                o += k
+            return out
+
+        frame = {k: cat(k) for k in _CACHE_FRAME_KEYS}
+        keys = [[str(k) for k in f["route_key"]] for f in files]
+        offsets = np.cumsum([0] + [len(k) for k in keys[:-1]])
+        episode = np.concatenate([e + o for e, o in zip(episodes, offsets)]).astype(np.int32)
+        label_ok = np.concatenate([f["label_ok"] if "label_ok" in f.files else np.ones(k, bool)  # autopilot-only
+                                   for f, k in zip(files, n)])
+    finally:
+        for f in files:
+            f.close()
+    return DatasetArrays(
+        FrameInputs(frame["bev"], frame["speed"], frame["tp"], frame["cmd"]),
+        FrameInputs(frame["bev_a"], frame["speed"], frame["tp_a"], frame["cmd"]),
+        frame["lab"], frame["lab_a"], valid_frames(episode, horizon) & label_ok, episode,
+        [k for ks in keys for k in ks], channels.pop(), label_ok,
+        np.concatenate([np.full(len(k), i, np.int32) for i, k in enumerate(keys)]))
 
 
 def cached_arrays(cfg: TrainConfig) -> DatasetArrays:
     """``data_root``'s episodes, then those of every ``extra_data_roots`` entry, as one dataset."""
-    parts = [_root_arrays(Path(r), cfg) for r in (cfg.data_root, *cfg.extra_data_roots)]
-    return parts[0] if len(parts) == 1 else concat_arrays(parts)
+    built = [_root_cache(Path(r), cfg) for r in (cfg.data_root, *cfg.extra_data_roots)]
+    if len(built) == 1 and built[0][1] is not None:
+        return built[0][1]  # just rendered: no need to read it back
+    return load_caches([c for c, _ in built], int(cfg.model.get("horizon", 8)))
 
 
 def _init_model(cfg: TrainConfig, model_cfg: FutureXConfig, device: torch.device) -> FutureX:

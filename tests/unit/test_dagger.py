@@ -2,11 +2,14 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 
 from harness.dagger import HandoverSchedule, expert_drives, expert_steps
-from policies.futurex.data import DatasetArrays, FrameInputs, concat_arrays, label_ok_frames
+from policies.futurex.data import label_ok_frames
+from policies.futurex.train import load_caches
 
 
 def test_learner_drives_first_then_the_expert_for_expert_s() -> None:
@@ -50,22 +53,30 @@ def test_autopilot_episodes_label_every_frame_with_a_future() -> None:
     assert label_ok_frames(None, 5, 2).tolist() == [True, True, True, False, False]
 
 
-def _arrays(n_frames: list[int], first_key: int) -> DatasetArrays:
+def _cache(path: Path, n_frames: list[int], first_key: int, label_ok: np.ndarray | None = None) -> Path:
+    """A dataset cache file as policies.futurex.train writes it (tiny, random-free)."""
     n = sum(n_frames)
-    inp = FrameInputs(np.zeros((n, 2, 4, 4), np.uint8), np.arange(n, dtype=np.float32), np.zeros((n, 2), np.float32),
-                      np.zeros(n, np.int64))
-    episode = np.concatenate([np.full(k, i, np.int32) for i, k in enumerate(n_frames)])
-    lab = np.zeros((n, 8, 3), np.float32)
-    return DatasetArrays(inp, inp, lab, lab, np.ones(n, bool), episode,
-                         [f"s/r{first_key + i}" for i in range(len(n_frames))], channels=14)
+    arrays = dict(bev=np.zeros((n, 2, 4, 4), np.uint8), speed=np.arange(n, dtype=np.float32),
+                  tp=np.zeros((n, 2), np.float32), cmd=np.zeros(n, np.int64), bev_a=np.ones((n, 2, 4, 4), np.uint8),
+                  tp_a=np.zeros((n, 2), np.float32), lab=np.zeros((n, 8, 3), np.float32),
+                  lab_a=np.zeros((n, 8, 3), np.float32),
+                  episode=np.concatenate([np.full(k, i, np.int32) for i, k in enumerate(n_frames)]),
+                  route_key=np.array([f"s/r{first_key + i}" for i in range(len(n_frames))]), channels=14)
+    if label_ok is not None:
+        arrays["label_ok"] = label_ok
+    np.savez(path, **arrays)
+    return path
 
 
-def test_concatenated_datasets_keep_their_episodes_apart() -> None:
-    a, b = _arrays([3, 2], 0), _arrays([4], 10)
-    b.label_ok = np.array([True, False, True, True])
-    c = concat_arrays([a, b])
-    assert c.episode.tolist() == [0, 0, 0, 1, 1, 2, 2, 2, 2]
+def test_caches_of_several_roots_load_as_one_dataset_with_episodes_kept_apart(tmp_path: Path) -> None:
+    a = _cache(tmp_path / "a.npz", [10, 2], 0)  # an autopilot root: no label_ok stored
+    ok = np.ones(10, bool)
+    ok[1] = False  # a learner step at frame 1 of the DAgger episode
+    b = _cache(tmp_path / "b.npz", [10], 10, label_ok=ok)
+    c = load_caches([a, b], horizon=8)
+    assert c.episode.tolist() == [0] * 10 + [1] * 2 + [2] * 10
     assert c.route_key == ["s/r0", "s/r1", "s/r10"]
-    assert c.clean.speed.tolist() == [0, 1, 2, 3, 4, 0, 1, 2, 3]
-    assert c.label_ok is not None and c.label_ok.tolist() == [True] * 5 + [True, False, True, True]
+    assert c.clean.speed.tolist() == list(range(12)) + list(range(10))
     assert c.episode_root is not None and c.episode_root.tolist() == [0, 0, 1]
+    # 8 later frames needed: frames 0, 1 of each 10-frame episode; frame 1 of the DAgger one has no label
+    assert np.flatnonzero(c.valid).tolist() == [0, 1, 12]

@@ -11,7 +11,7 @@ init_weights: policies/futurex/weights/futurex_k2.pt
 model: {segments: 2}
 epochs: 12
 samples_per_epoch: 12000
-max_minutes: 40            # [min] on this 2-core CPU, the same budget as the K2 training itself
+max_minutes: 30            # [min] on this 2-core CPU (the K2 training itself had 40)
 batch_size: 64
 lr: 0.0001                 # fine-tuning: a third of the from-scratch rate
 threads: 1

@@ -9,7 +9,7 @@ init_weights: policies/futurex/weights/ltf.pt
 model: {}
 epochs: 12
 samples_per_epoch: 12000
-max_minutes: 40
+max_minutes: 30
 batch_size: 64
 lr: 0.0001
 threads: 1
