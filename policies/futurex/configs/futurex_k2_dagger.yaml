@@ -9,9 +9,9 @@ extra_data_roots: [data/dagger_futurex]
 extra_share: 0.5           # half of each epoch from the DAgger frames (they are ~15 % of all frames)
 init_weights: policies/futurex/weights/futurex_k2.pt
 model: {segments: 2}
-epochs: 12
+epochs: 6                  # 72 k samples: a fixed sample budget (≈ 20 min alone), so sharing the cores changes nothing
 samples_per_epoch: 12000
-max_minutes: 30            # [min] on this 2-core CPU (the K2 training itself had 40)
+max_minutes: 90
 batch_size: 64
 lr: 0.0001                 # fine-tuning: a third of the from-scratch rate
 threads: 1

@@ -7,9 +7,9 @@ extra_data_roots: [data/dagger_ltf]
 extra_share: 0.5
 init_weights: policies/futurex/weights/ltf.pt
 model: {}
-epochs: 12
+epochs: 6                  # 72 k samples: a fixed sample budget (≈ 20 min alone), so sharing the cores changes nothing
 samples_per_epoch: 12000
-max_minutes: 30
+max_minutes: 90
 batch_size: 64
 lr: 0.0001
 threads: 1
