@@ -73,7 +73,8 @@ def build_parser() -> argparse.ArgumentParser:
     n.add_argument("--src", type=Path, default=None)
     n.add_argument("--out", type=Path, default=None)
 
-    c = sub.add_parser("collect", help="run the autopilot on training suites, store object-level episode logs")
+    c = sub.add_parser("collect", help="run the autopilot (or, with --learner, a policy with autopilot "
+                       "take-overs: DAgger) on training suites, store object-level episode logs")
     c.add_argument("--routes", default="", help="comma-separated suites (default: every bundled train_*.yaml)")
     c.add_argument("--seeds", type=_seeds, default=[0, 1, 2])
     c.add_argument("--out", type=Path, default=Path("data/expert"))

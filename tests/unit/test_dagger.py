@@ -80,3 +80,13 @@ def test_caches_of_several_roots_load_as_one_dataset_with_episodes_kept_apart(tm
     assert c.episode_root is not None and c.episode_root.tolist() == [0, 0, 1]
     # 8 later frames needed: frames 0, 1 of each 10-frame episode; frame 1 of the DAgger one has no label
     assert np.flatnonzero(c.valid).tolist() == [0, 1, 12]
+
+
+@pytest.mark.parametrize("learner_s", ["5,2", "3", "a,b"])
+def test_collect_rejects_a_bad_learner_window_naming_it(learner_s: str, capsys: pytest.CaptureFixture[str]) -> None:
+    from harness.cli import build_parser
+    from harness.collect import collect_command
+
+    args = build_parser().parse_args(["collect", "--learner", "futurex", "--learner-s", learner_s])
+    assert collect_command(args) == 2
+    assert f"--learner-s {learner_s!r}" in capsys.readouterr().err
