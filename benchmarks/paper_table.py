@@ -64,13 +64,19 @@ class Cell:
         return self.policy + (f"-k{self.k}" if self.k != 2 else "") + (f"@{self.weights}" if self.weights else "")
 
 
-def run_cells(towns: list[str], cells: list[Cell], seeds: tuple[int, ...], workers: int, out: Path) -> list[RouteRow]:
+def run_cells(towns: list[str], cells: list[Cell], seeds: tuple[int, ...], workers: int, out: Path,
+              report_only: bool = False) -> list[RouteRow]:
     rows: list[RouteRow] = []
     for town in towns:
         for c in cells:
             cell = c.dir(out, town)
-            run_suite(RunRequest(routes=town, policy=c.policy, mode=c.mode, seeds=seeds, workers=workers, out=cell,
-                                 resume=True, policy_kwargs=c.kwargs(), quiet=False))
+            if report_only:
+                if not (cell / "routes.csv").is_file():
+                    print(f"note: {cell} has not been run; left out of the table")
+                    continue
+            else:
+                run_suite(RunRequest(routes=town, policy=c.policy, mode=c.mode, seeds=seeds, workers=workers,
+                                     out=cell, resume=True, policy_kwargs=c.kwargs(), quiet=False))
             rows += [dataclasses.replace(r, policy=c.tag()) for r in read_route_rows(cell / "routes.csv")
                      if r.seed in seeds]
     return rows
@@ -157,10 +163,12 @@ def main() -> int:
     p.add_argument("--workers", type=int, default=2)
     p.add_argument("--out", type=Path, default=Path("results/paper_table"))
     p.add_argument("--latency-calls", type=int, default=300, help="planner calls per mode for the latency table")
+    p.add_argument("--report-only", action="store_true",
+                   help="run nothing: build the table from the cells already in OUT (missing ones are left out)")
     args = p.parse_args()
     cells = [Cell.parse(c) for c in args.cells.split(",")]
     seeds = tuple(int(s) for s in args.seeds.split(","))
-    rows = run_cells(args.towns.split(","), cells, seeds, args.workers, args.out)
+    rows = run_cells(args.towns.split(","), cells, seeds, args.workers, args.out, args.report_only)
     args.out.mkdir(parents=True, exist_ok=True)
     from harness.report import append_route_row
 
