@@ -21,6 +21,7 @@ from pathlib import Path
 
 import numpy as np
 
+from harness.cli import _kv  # the `run --policy-arg` parser: values typed as in YAML
 from harness.geometry import world_to_ego
 from harness.jobs import RouteJob, execute_job
 from harness.records import Snapshot
@@ -55,19 +56,19 @@ def main() -> None:
     ap.add_argument("--mode", default="thinking")
     ap.add_argument("--route-ids", default="", help="comma-separated (default: all routes of the suite)")
     ap.add_argument("--seeds", default="0")
-    ap.add_argument("--policy-arg", action="append", default=[], metavar="KEY=VALUE")
+    ap.add_argument("--policy-arg", action="append", type=_kv, default=[], metavar="KEY=VALUE")
     ap.add_argument("--out", type=Path, default=None)
     args = ap.parse_args()
 
     suite_path = str(resolve_suite_path(args.routes))
     suite = load_suite(suite_path)
     ids = [r for r in args.route_ids.split(",") if r] or [r.id for r in suite.routes]
-    kwargs = tuple(tuple(kv.split("=", 1)) for kv in args.policy_arg)
+    kwargs = tuple(args.policy_arg)
     rows: list[dict[str, object]] = []
     for seed in (int(s) for s in args.seeds.split(",")):
         for rid in ids:
             job = RouteJob(suite_path, rid, seed, args.policy, args.mode, "longest6",
-                           policy_kwargs=kwargs, keep_snapshots=True)  # type: ignore[arg-type]
+                           policy_kwargs=kwargs, keep_snapshots=True)
             res = execute_job(job)
             assert res.log is not None
             times = np.array([s.t for s in res.log.snapshots])  # [S] [s]

@@ -21,7 +21,7 @@ import torch
 from harness.bev import CH, BevSpec
 from harness.control import BRAKE_SPEED_MPS, target_speed
 from policies.futurex.data import split_by_route, unpack_bev
-from policies.futurex.policy import load_checkpoint
+from policies.futurex.policy import WEIGHTS_DIR, load_checkpoint
 from policies.futurex.train import Batcher, cached_arrays, load_train_config
 
 AHEAD_M = (2.5, 15.0)  # [m] the "leader close ahead" box, along the ego's heading
@@ -56,7 +56,7 @@ def main() -> int:
     print(f"{'weights':<12} {'mode':<9} {'case':<26} {'frames':>6} {'expert v*':>9} {'plan v*':>8} "
           f"{'stop recall':>11} {'false stop':>10}")
     for name in args.weights.split(","):
-        model, _cfg, _manifest = load_checkpoint(Path("policies/futurex/weights") / f"{name}.pt")
+        model, _cfg, _manifest = load_checkpoint(WEIGHTS_DIR / f"{name}.pt")
         batcher = Batcher(data, model.cfg.seg_len, model.cfg.segments, torch.device("cpu"))
         for mode in (("instant", "thinking") if model.cfg.world_model else ("instant",)):
             plans = []

@@ -46,13 +46,10 @@ def collect(suites: list[str], seeds: list[int], out: Path, workers: int, every:
             resolve_route(suite, spec)  # fail early on bad input
         for seed in seeds:
             for spec in suite.routes:
-                if learner is None:
-                    jobs.append(RouteJob(str(resolve_suite_path(name)), spec.id, seed, "autopilot", "auto", "longest6",
-                                         collect_dir=str(out / suite.name), collect_every=every))
-                else:
-                    jobs.append(RouteJob(str(resolve_suite_path(name)), spec.id, seed, learner.policy, learner.mode,
-                                         "longest6", policy_kwargs=learner.kwargs, collect_dir=str(out / suite.name),
-                                         collect_every=every, handover=learner.schedule(seed)))
+                driver = ("autopilot", "auto", ()) if learner is None else (learner.policy, learner.mode, learner.kwargs)
+                jobs.append(RouteJob(str(resolve_suite_path(name)), spec.id, seed, driver[0], driver[1], "longest6",
+                                     policy_kwargs=driver[2], collect_dir=str(out / suite.name), collect_every=every,
+                                     handover=None if learner is None else learner.schedule(seed)))
     todo = [j for j in jobs if not (Path(j.collect_dir) / f"{j.route_id}_seed{j.seed}.npz").is_file()]
     from tqdm import tqdm
 

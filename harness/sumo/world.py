@@ -166,9 +166,7 @@ class World:
         self._ego = EgoState(cx, cy, yaw0, 0.0)
         self._move_ego(self._ego)
         if controlled:
-            self.sim.vehicle.setSpeedMode(EGO_ID, SUMO_SPEED_MODE_MOVED)
-            self.sim.vehicle.setLaneChangeMode(EGO_ID, SUMO_LANE_CHANGE_MODE_OFF)
-            self.sim.vehicle.setSpeedFactor(EGO_ID, SUMO_EGO_SPEED_FACTOR)
+            self._set_moved_modes()
         self.step()
         self._t0 = self.sim.simulation.getTime()
         self.sim.vehicle.subscribeContext(EGO_ID, self.sim.constants.CMD_GET_VEHICLE_VARIABLE, SENSING_RADIUS_M,
@@ -213,11 +211,16 @@ class World:
         self._autopilot_held = False
         self._guard_tracker = None
         self._ego = self._read_ego()
+        self._set_moved_modes()
+        self.controlled = True
+        return True
+
+    def _set_moved_modes(self) -> None:
+        """SUMO settings for an ego the harness moves: no SUMO speed or lane-change decisions."""
+        v = self.sim.vehicle
         v.setSpeedMode(EGO_ID, SUMO_SPEED_MODE_MOVED)
         v.setLaneChangeMode(EGO_ID, SUMO_LANE_CHANGE_MODE_OFF)
         v.setSpeedFactor(EGO_ID, SUMO_EGO_SPEED_FACTOR)
-        self.controlled = True
-        return True
 
     def steer_noise(self, t: float) -> float:
         """[rad] steering disturbance of the control_loss scenario at time t (0 otherwise)."""

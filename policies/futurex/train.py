@@ -125,6 +125,8 @@ def load_caches(caches: list[Path], horizon: int) -> DatasetArrays:
         n = [len(e) for e in episodes]
 
         def cat(key: str) -> np.ndarray:
+            if len(files) == 1:
+                return np.asarray(files[0][key])  # one root: its array as read, no copy
             first = files[0][key]
             out = np.empty((sum(n), *first.shape[1:]), dtype=first.dtype)
             out[: n[0]] = first
