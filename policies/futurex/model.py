@@ -27,6 +27,8 @@ import torch
 import torch.nn.functional as F
 from torch import Tensor, nn
 
+from policies.futurex.fused_layers import decoder_forward, encoder_forward
+
 MODES = ("instant", "thinking", "auto")
 THINK_THRESHOLD = 0.5  # auto mode refines where d > this (SPEC §10)
 N_COMMANDS = 4  # 0 lane-follow, 1 left, 2 right, 3 straight (harness.Observation.command)
@@ -170,7 +172,10 @@ class SceneEncoder(nn.Module):
             F.one_hot(command.long().clamp(0, N_COMMANDS - 1), N_COMMANDS).float(),  # [B, 4]
         ], dim=1)  # [B, 7]
         state = self.state(s)[:, None]  # [B, 1, C]
-        return self.mix(torch.cat([grid, state], dim=1))  # [B, L, C]
+        tokens = torch.cat([grid, state], dim=1)  # [B, L, C]
+        if isinstance(self.mix, nn.TransformerEncoder) and not self.training:
+            return encoder_forward(self.mix, tokens)  # = self.mix(tokens), faster at batch 1
+        return self.mix(tokens)  # [B, L, C]
 
 
 class PolicyHead(nn.Module):
@@ -222,7 +227,8 @@ class LatentWorldModel(nn.Module):
         self.layers = _encoder(cfg, cfg.n_world_layers)
 
     def forward(self, z: Tensor, c: Tensor) -> Tensor:
-        out = self.layers(torch.cat([z, c], dim=1))  # [B, L + 1, C]
+        x = torch.cat([z, c], dim=1)  # [B, L + 1, C]
+        out = self.layers(x) if self.training else encoder_forward(self.layers, x)  # [B, L + 1, C]
         return out[:, : z.shape[1]]  # [B, L, C]
 
 
@@ -246,7 +252,8 @@ class Summarizer(nn.Module):
     def forward(self, chain: list[Tensor], w: Tensor) -> Tensor:
         memory = torch.cat([z + self.chain[k] for k, z in enumerate(chain)], dim=1)  # [B, (K+1)·L, C]
         q = self.embed(_traj_features(self.cfg, w)) + self.step  # [B, T, C]
-        return self.out(self.decoder(q, memory)) * self.unit  # [B, T, 3]
+        h = self.decoder(q, memory) if self.training else decoder_forward(self.decoder, q, memory)  # [B, T, C]
+        return self.out(h) * self.unit  # [B, T, 3]
 
 
 class ThinkSwitch(nn.Module):
