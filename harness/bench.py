@@ -145,16 +145,14 @@ def bench_ipc(calls: int) -> np.ndarray:
 
 def bench_closed_loop(routes: str, route_id: str) -> list[dict[str, object]]:
     """Real-time factor (sim s per wall s, one worker) of each policy on one route, planner in its own process."""
-    from pathlib import Path as _P
-
     from harness.jobs import RouteJob, execute_job
     from harness.suite import resolve_suite_path
+    from policies.futurex.policy import default_weights
 
-    weights = _P(__file__).resolve().parent.parent / "policies" / "futurex" / "weights"
     cases = [("autopilot", "auto")]
-    if (weights / "ltf.pt").is_file():
+    if default_weights("ltf").is_file():
         cases.append(("ltf", "instant"))
-    if (weights / "futurex_k2.pt").is_file():
+    if default_weights("futurex", 2).is_file():
         cases += [("futurex", "instant"), ("futurex", "thinking"), ("futurex", "auto")]
     rows: list[dict[str, object]] = []
     for policy, mode in cases:

@@ -32,6 +32,18 @@ from policies.futurex.model import MODES, FutureX, FutureXConfig, count_paramete
 
 CHECKPOINT_FORMAT = "futurex-checkpoint-v1"
 WEIGHTS_DIR = Path(__file__).resolve().parent / "weights"  # bundled weights (written by `futurex-sumo train`)
+# The checkpoint each policy loads without a ``weights`` argument (stems in WEIGHTS_DIR). K = 2 and
+# ltf: behaviour cloning (futurex_k2 / ltf) then two DAgger rounds (configs/*_dagger2.yaml), the
+# best in closed loop (README, "The paper's Table 3"); K = 4 only has its behaviour-cloning weights.
+DEFAULT_WEIGHTS = {"futurex_k2": "futurex_k2_dagger2", "futurex_k4": "futurex_k4", "ltf": "ltf_dagger2"}
+
+
+def default_weights(policy: str, k: int = 2) -> Path:
+    """The bundled checkpoint ``policy`` ('futurex' with its K, or 'ltf') loads by default."""
+    key = "ltf" if policy == "ltf" else f"futurex_k{k}"
+    if key not in DEFAULT_WEIGHTS:
+        raise ValueError(f"no default weights for policy {policy!r} with k={k}")
+    return WEIGHTS_DIR / f"{DEFAULT_WEIGHTS[key]}.pt"
 RESERVED_KEYS = ("format", "kind", "model", "T", "K", "parameters")  # set by save_checkpoint only
 
 
@@ -219,7 +231,7 @@ class FutureXPolicy(_TorchPolicy):
         k = int(k)
         if k not in (2, 4):
             raise ValueError(f"FutureXPolicy k must be 2 or 4, got {k}")
-        super().__init__(weights if weights is not None else WEIGHTS_DIR / f"futurex_k{k}.pt", int(threads), bool(creep))
+        super().__init__(weights if weights is not None else default_weights("futurex", k), int(threads), bool(creep))
         where = str(manifest_path(self.weights))
         if not self.cfg.world_model:
             raise CheckpointError(f"{where}: manifest field 'kind' is 'ltf' (no world model); use the ltf policy")
@@ -248,7 +260,7 @@ class LTFPolicy(_TorchPolicy):
     def __init__(self, weights: str | None = None, threads: int = 1, mode: str = "instant", creep: bool = True) -> None:
         if mode != "instant":
             raise ValueError(f"LTFPolicy has no world model and only runs mode 'instant', got {mode!r}")
-        super().__init__(weights if weights is not None else WEIGHTS_DIR / "ltf.pt", int(threads), bool(creep))
+        super().__init__(weights if weights is not None else default_weights("ltf"), int(threads), bool(creep))
         if self.cfg.world_model:
             raise CheckpointError(f"{manifest_path(self.weights)}: manifest field 'kind' is 'futurex'; "
                                   "use the futurex policy (mode instant) for it")

@@ -20,6 +20,7 @@ from policies.futurex.policy import (
     CheckpointError,
     FutureXPolicy,
     LTFPolicy,
+    default_weights,
     load_checkpoint,
     manifest_path,
     save_checkpoint,
@@ -358,3 +359,21 @@ def test_ltf_policy_plans_instant(tmp_path: Path) -> None:
     assert json.loads(manifest_path(path).read_text())["kind"] == "ltf"
     plan = LTFPolicy(weights=str(path)).plan(_obs(SMALL))
     assert plan.mode == "instant" and plan.think_score is None and plan.waypoints.shape == (8, 3)
+
+
+@pytest.mark.parametrize(("policy", "k", "kind", "segments"), [("futurex", 2, "futurex", 2), ("futurex", 4, "futurex", 4),
+                                                              ("ltf", 2, "ltf", None)])
+def test_default_weights_are_bundled_and_fit_their_policy(policy: str, k: int, kind: str, segments: int | None) -> None:
+    path = default_weights(policy, k)
+    manifest = json.loads(manifest_path(path).read_text())
+    assert path.is_file() and manifest["kind"] == kind
+    if segments is not None:
+        assert manifest["K"] == segments
+
+
+def test_default_weights_of_k2_and_ltf_are_the_dagger_fine_tunes() -> None:
+    """The defaults are the closed-loop best (README): two DAgger rounds on top of behaviour cloning."""
+    assert default_weights("futurex", 2).stem == "futurex_k2_dagger2"
+    assert default_weights("ltf").stem == "ltf_dagger2"
+    with pytest.raises(ValueError, match="k=3"):
+        default_weights("futurex", 3)
