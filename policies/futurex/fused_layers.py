@@ -6,11 +6,13 @@ its time outside the matrix products (bias/rescale kernels, a separate softmax),
 (pre-norm, GELU, no dropout, no masks) through ``F.scaled_dot_product_attention``; the outputs
 equal the modules' to float rounding (``tests/unit/test_fused_layers.py``). The state dict is
 the modules', so checkpoints are unchanged. Used when the model is in eval mode; training keeps
-the modules' own forward.
+the modules' own forward. Cross-attention of few queries over many tokens (the policy head, the
+summarizer) runs ``query_side_attention``, which never projects the many tokens.
 """
 
 from __future__ import annotations
 
+import torch
 import torch.nn.functional as F
 from torch import Tensor, nn
 
@@ -33,6 +35,27 @@ def _attention(mha: nn.MultiheadAttention, q_in: Tensor, kv_in: Tensor, self_att
         k, v = F.linear(kv_in, w[c:], bias[c:]).view(b, lk, 2, h, c // h).permute(2, 0, 3, 1, 4)  # [B, H, Lk, C/H]
     o = F.scaled_dot_product_attention(q, k, v).transpose(1, 2).reshape(b, lq, c)  # [B, Lq, C]
     return F.linear(o, mha.out_proj.weight, mha.out_proj.bias)
+
+
+def query_side_attention(mha: nn.MultiheadAttention, q_in: Tensor, kv_in: Tensor) -> Tensor:
+    """``mha(q_in, kv_in, kv_in)`` for few queries q_in [B, Lq, C] over many tokens kv_in [B, Lk, C].
+
+    The key and value projections are moved to the query side, so the Lk tokens are never
+    projected: per head h, q_h · (W_k,h x + b_k,h) = (q_h W_k,h) · x + q_h · b_k,h, whose last
+    term is the same for every token and cancels in the softmax, and Σ_j p_j (W_v,h x_j + b_v,h)
+    = W_v,h (Σ_j p_j x_j) + b_v,h because the p_j sum to 1. Cheaper when H · Lq < Lk (the
+    policy head: 4 · 8 queries over 65 tokens; the summarizer: over (K + 1) · 65).
+    """
+    b, lq, c = q_in.shape
+    h = mha.num_heads
+    d = c // h
+    w, bias = mha.in_proj_weight, mha.in_proj_bias  # [3C, C], [3C]
+    q = F.linear(q_in, w[:c], bias[:c]).view(b, lq, h, d).transpose(1, 2)  # [B, H, Lq, d]
+    qk = torch.matmul(q * d**-0.5, w[c:2 * c].view(h, d, c))  # [B, H, Lq, C] = q_h W_k,h / √d
+    p = torch.matmul(qk.reshape(b, h * lq, c), kv_in.transpose(1, 2)).softmax(dim=-1)  # [B, H·Lq, Lk]
+    pm = torch.matmul(p, kv_in).view(b, h, lq, c)  # [B, H, Lq, C] = Σ_j p_j x_j
+    o = torch.matmul(pm, w[2 * c:].view(h, d, c).transpose(1, 2)) + bias[2 * c:].view(h, 1, d)  # [B, H, Lq, d]
+    return F.linear(o.transpose(1, 2).reshape(b, lq, c), mha.out_proj.weight, mha.out_proj.bias)  # [B, Lq, C]
 
 
 def _norm(ln: nn.Module, x: Tensor) -> Tensor:
@@ -59,6 +82,6 @@ def decoder_forward(decoder: nn.TransformerDecoder, q: Tensor, memory: Tensor) -
     for layer in decoder.layers:
         _check(layer)
         x = x + _attention(layer.self_attn, h := _norm(layer.norm1, x), h, self_attention=True)
-        x = x + _attention(layer.multihead_attn, _norm(layer.norm2, x), memory, self_attention=False)
+        x = x + query_side_attention(layer.multihead_attn, _norm(layer.norm2, x), memory)
         x = x + _feed_forward(layer, _norm(layer.norm3, x))
     return _norm(decoder.norm, x) if decoder.norm is not None else x

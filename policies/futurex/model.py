@@ -27,7 +27,7 @@ import torch
 import torch.nn.functional as F
 from torch import Tensor, nn
 
-from policies.futurex.fused_layers import decoder_forward, encoder_forward
+from policies.futurex.fused_layers import decoder_forward, encoder_forward, query_side_attention
 
 MODES = ("instant", "thinking", "auto")
 THINK_THRESHOLD = 0.5  # auto mode refines where d > this (SPEC §10)
@@ -194,7 +194,10 @@ class PolicyHead(nn.Module):
 
     def forward(self, z: Tensor) -> Tensor:
         q = self.norm_q(self.queries.expand(z.shape[0], -1, -1))  # [B, T, C]
-        h, _ = self.attn(q, z, z, need_weights=False)  # [B, T, C]
+        if self.training:
+            h, _ = self.attn(q, z, z, need_weights=False)  # [B, T, C]
+        else:
+            h = query_side_attention(self.attn, q, z)  # = self.attn(q, z, z), faster at batch 1
         delta = self.mlp(h + q) * self.unit  # [B, T, 3] per-step (dx [m], dy [m], dθ [rad])
         return delta.cumsum(dim=1)  # [B, T, 3] cumulative poses
 
@@ -205,7 +208,7 @@ def _traj_features(cfg: FutureXConfig, w: Tensor) -> Tensor:
 
 
 class TrajectoryEncoder(nn.Module):
-    """E_traj: segment w^(k) [B, N, 3] (and its index k) -> c^(k) [B, 1, C]."""
+    """E_traj: the K segments w^(1..K) [B, K, N, 3] -> c^(1..K) [B, K, C], one MLP call for all."""
 
     def __init__(self, cfg: FutureXConfig) -> None:
         super().__init__()
@@ -214,9 +217,9 @@ class TrajectoryEncoder(nn.Module):
         self.mlp = nn.Sequential(nn.Linear(cfg.seg_len * 3, c), nn.GELU(), nn.Linear(c, c))
         self.seg = nn.Parameter(torch.randn(cfg.segments, c) * 0.02)  # [K, C] which segment this is
 
-    def forward(self, seg: Tensor, k: int) -> Tensor:
-        f = _traj_features(self.cfg, seg).flatten(1)  # [B, N·3]
-        return (self.mlp(f) + self.seg[k])[:, None]  # [B, 1, C]
+    def forward(self, segs: Tensor) -> Tensor:
+        f = _traj_features(self.cfg, segs).flatten(2)  # [B, K, N·3]
+        return self.mlp(f) + self.seg  # [B, K, C]
 
 
 class LatentWorldModel(nn.Module):
@@ -300,10 +303,10 @@ class FutureX(nn.Module):
         cfg = self.cfg
         plan = w.detach() if cfg.detach_plan else w  # [B, T, 3]
         segs = plan.reshape(plan.shape[0], cfg.segments, cfg.seg_len, 3)  # [B, K, N, 3]
+        c = self.traj_encoder(segs)  # [B, K, C]
         chain = [z]
         for k in range(cfg.segments):
-            c = self.traj_encoder(segs[:, k], k)  # [B, 1, C]
-            chain.append(self.world(chain[-1], c))  # [B, L, C]
+            chain.append(self.world(chain[-1], c[:, k:k + 1]))  # [B, L, C]
         return w + self.summarizer(chain, plan), chain[1:]
 
     def forward(self, bev: Tensor, speed: Tensor, target_point: Tensor, command: Tensor,

@@ -4,7 +4,7 @@ import pytest
 import torch
 from torch import nn
 
-from policies.futurex.fused_layers import decoder_forward, encoder_forward
+from policies.futurex.fused_layers import decoder_forward, encoder_forward, query_side_attention
 from policies.futurex.model import FutureX, FutureXConfig
 
 
@@ -34,6 +34,19 @@ def test_fused_decoder_equals_module(batch: int) -> None:
     q, memory = torch.randn(batch, 5, 32), torch.randn(batch, 17, 32)
     with torch.inference_mode():
         torch.testing.assert_close(decoder_forward(dec, q, memory), dec(q, memory), atol=1e-5, rtol=1e-5)
+
+
+@pytest.mark.parametrize("batch", [1, 3])
+def test_query_side_attention_equals_multihead_attention(batch: int) -> None:
+    """Key/value projections moved to the query side (b_k cancels in the softmax) change nothing."""
+    torch.manual_seed(3)
+    mha = nn.MultiheadAttention(32, 4, batch_first=True).eval()
+    for p in mha.parameters():  # non-zero biases, so the b_k / b_v algebra is exercised
+        p.data += 0.2 * torch.randn_like(p)
+    q, kv = torch.randn(batch, 5, 32), torch.randn(batch, 23, 32)
+    with torch.inference_mode():
+        ref, _ = mha(q, kv, kv, need_weights=False)
+        torch.testing.assert_close(query_side_attention(mha, q, kv), ref, atol=1e-5, rtol=1e-5)
 
 
 def test_fused_encoder_rejects_post_norm_layer() -> None:
