@@ -1,12 +1,13 @@
 """The paper's Table 3 in SUMO: ltf vs FutureX Instant / All (thinking) / Auto, seeds, both towns.
 
     python benchmarks/paper_table.py [--towns town01_like,town05_like] [--seeds 0,1,2] [--workers 2]
-                                     [--cells ltf:instant,futurex:instant,futurex:thinking,futurex:auto]
+                                     [--cells futurex:thinking:2:futurex_k2_dagger2,...]
                                      [--out results/paper_table]
 
 A cell is policy:mode[:K[:WEIGHTS]]: K = 4 is the K ablation; WEIGHTS names a checkpoint in
-policies/futurex/weights/ other than the default (e.g. futurex:thinking:2:futurex_k2_dagger), and
-its rows are tagged policy "<policy>@<WEIGHTS>".
+policies/futurex/weights/ (e.g. futurex:thinking:2:futurex_k2_dagger; left out: the policy's
+default), and its rows are tagged policy "<policy>@<WEIGHTS>". The default --cells are the
+README's table (13 cells per town, every one named after its weights).
 
 Each cell (town × policy × mode) is one `futurex-sumo run` into OUT/<town>-<policy>-<mode>[-k4][-WEIGHTS]/
 with --resume, so an interrupted table continues where it stopped and re-running one cell with
@@ -27,7 +28,15 @@ from pathlib import Path
 from harness.report import RouteRow, read_route_rows, summarize, write_summary
 from harness.run_command import RunRequest, run_suite
 
-DEFAULT_CELLS = "ltf:instant,futurex:instant,futurex:thinking,futurex:auto"
+# The README's table: behaviour cloning ([futurex_k2], [ltf]), the K ablation, and each DAgger round.
+DEFAULT_CELLS = ",".join([
+    "ltf:instant:2:ltf", "futurex:instant:2:futurex_k2", "futurex:thinking:2:futurex_k2", "futurex:auto:2:futurex_k2",
+    "futurex:thinking:4",
+    "ltf:instant:2:ltf_dagger", "futurex:instant:2:futurex_k2_dagger", "futurex:thinking:2:futurex_k2_dagger",
+    "futurex:auto:2:futurex_k2_dagger",
+    "ltf:instant:2:ltf_dagger2", "futurex:instant:2:futurex_k2_dagger2", "futurex:thinking:2:futurex_k2_dagger2",
+    "futurex:auto:2:futurex_k2_dagger2",
+])
 PAPER_COLUMNS = ("Ped", "Veh", "Stat", "Red", "Stop", "OR", "Dev", "TO", "Block")
 LABELS = {("ltf", "instant"): "LTF", ("futurex", "instant"): "FutureX-Instant",
           ("futurex", "thinking"): "FutureX-All", ("futurex", "auto"): "FutureX-Auto",
@@ -97,7 +106,8 @@ def _pm(mean: float, std: float, digits: int) -> str:
 def table_markdown(rows: list[RouteRow]) -> str:
     lines = ["| town | method | DS ↑ | RC ↑ | IS ↑ | " + " | ".join(PAPER_COLUMNS) + " | think % | RTF |",
              "|---|---|---|---|---|" + "---|" * len(PAPER_COLUMNS) + "---|---|"]
-    for rec in summarize(rows):
+    order = {key: i for i, key in enumerate(dict.fromkeys((r.suite, r.policy, r.mode) for r in rows))}  # --cells order
+    for rec in sorted(summarize(rows), key=lambda rec: order[(str(rec["suite"]), str(rec["policy"]), str(rec["mode"]))]):
         label = _label(str(rec["policy"]), str(rec["mode"]))
         per_km = " | ".join(f"{float(rec[c]):.2f}" for c in PAPER_COLUMNS)
         think = float(rec["think_ratio"])
@@ -130,26 +140,32 @@ def latency_table(calls: int) -> tuple[list[dict[str, object]], str]:
 
 
 def plot_ds_per_route(rows: list[RouteRow], path: Path) -> None:
+    """One panel per town: a bar per method and route (DS mean over seeds), legend on the right."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     import numpy as np
 
-    methods = sorted({(r.policy, r.mode, r.suite) for r in rows}, key=lambda m: (m[2], m[0], m[1]))
-    routes = sorted({(r.suite, r.route_id) for r in rows})
-    fig, ax = plt.subplots(figsize=(max(8, 0.9 * len(routes)), 4.5))
-    width = 0.8 / max(1, len({(m[0], m[1]) for m in methods}))
-    kinds = sorted({(m[0], m[1]) for m in methods})
-    for j, (policy, mode) in enumerate(kinds):
-        means = [np.mean([r.DS for r in rows if (r.suite, r.route_id) == key and (r.policy, r.mode) == (policy, mode)]
-                         or [np.nan]) for key in routes]
-        ax.bar(np.arange(len(routes)) + j * width, means, width, label=_label(policy, mode))
-    ax.set_xticks(np.arange(len(routes)) + 0.4 - width / 2, [rid for _, rid in routes], rotation=45, ha="right")
-    ax.set_ylabel("DS (mean over seeds)")
-    ax.set_ylim(0, 105)
-    ax.legend(fontsize=8)
-    ax.grid(axis="y", alpha=0.3)
+    suites = sorted({r.suite for r in rows})
+    kinds = list(dict.fromkeys((r.policy, r.mode) for r in rows))  # in --cells order
+    width = 0.85 / max(1, len(kinds))
+    n_routes = max(len({r.route_id for r in rows if r.suite == s}) for s in suites)
+    fig, axes = plt.subplots(len(suites), 1, figsize=(max(9.0, 1.5 * n_routes + 3.5), 3.6 * len(suites)),
+                             squeeze=False)
+    colors = plt.get_cmap("tab20")(np.linspace(0, 1, max(2, len(kinds))))
+    for ax, suite in zip(axes[:, 0], suites):
+        routes = sorted({r.route_id for r in rows if r.suite == suite})
+        for j, (policy, mode) in enumerate(kinds):
+            means = [np.mean([r.DS for r in rows if (r.suite, r.route_id, r.policy, r.mode) == (suite, rid, policy, mode)]
+                             or [np.nan]) for rid in routes]
+            ax.bar(np.arange(len(routes)) + j * width, means, width, label=_label(policy, mode), color=colors[j])
+        ax.set_xticks(np.arange(len(routes)) + 0.425 - width / 2, routes, rotation=20, ha="right")
+        ax.set_ylabel("DS (mean over seeds)")
+        ax.set_title(suite, fontsize=10)
+        ax.set_ylim(0, 105)
+        ax.grid(axis="y", alpha=0.3)
+    axes[0, 0].legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
@@ -159,7 +175,7 @@ def main() -> int:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--towns", default="town01_like,town05_like")
     p.add_argument("--seeds", default="0,1,2")
-    p.add_argument("--cells", default=DEFAULT_CELLS, help="policy:mode[:k] list")
+    p.add_argument("--cells", default=DEFAULT_CELLS, help="policy:mode[:K[:WEIGHTS]] list (default: the README table)")
     p.add_argument("--workers", type=int, default=2)
     p.add_argument("--out", type=Path, default=Path("results/paper_table"))
     p.add_argument("--latency-calls", type=int, default=300, help="planner calls per mode for the latency table")
