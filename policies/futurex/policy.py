@@ -32,6 +32,7 @@ from policies.futurex.model import MODES, FutureX, FutureXConfig, count_paramete
 
 CHECKPOINT_FORMAT = "futurex-checkpoint-v1"
 WEIGHTS_DIR = Path(__file__).resolve().parent / "weights"  # bundled weights (written by `futurex-sumo train`)
+RESERVED_KEYS = ("format", "kind", "model", "T", "K", "parameters")  # set by save_checkpoint only
 # The checkpoint each policy loads without a ``weights`` argument (stems in WEIGHTS_DIR). K = 2 and
 # ltf: behaviour cloning (futurex_k2 / ltf) then two DAgger rounds (configs/*_dagger2.yaml), the
 # best in closed loop (README, "The paper's Table 3"); K = 4 only has its behaviour-cloning weights.
@@ -44,7 +45,6 @@ def default_weights(policy: str, k: int = 2) -> Path:
     if key not in DEFAULT_WEIGHTS:
         raise ValueError(f"no default weights for policy {policy!r} with k={k}")
     return WEIGHTS_DIR / f"{DEFAULT_WEIGHTS[key]}.pt"
-RESERVED_KEYS = ("format", "kind", "model", "T", "K", "parameters")  # set by save_checkpoint only
 
 
 class CheckpointError(ValueError):
