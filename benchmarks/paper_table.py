@@ -7,7 +7,7 @@
 A cell is policy:mode[:K[:WEIGHTS]]: K = 4 is the K ablation; WEIGHTS names a checkpoint in
 policies/futurex/weights/ (e.g. futurex:thinking:2:futurex_k2_dagger; left out: the policy's
 default), and its rows are tagged policy "<policy>@<WEIGHTS>". The default --cells are the
-README's table (13 cells per town, every one named after its weights).
+README's table (15 cells per town, every one named after its weights).
 
 Each cell (town × policy × mode) is one `futurex-sumo run` into OUT/<town>-<policy>-<mode>[-k4][-WEIGHTS]/
 with --resume, so an interrupted table continues where it stopped and re-running one cell with
@@ -28,7 +28,8 @@ from pathlib import Path
 from harness.report import RouteRow, read_route_rows, summarize, write_summary
 from harness.run_command import RunRequest, run_suite
 
-# The README's table: behaviour cloning ([futurex_k2], [ltf]), the K ablation, and each DAgger round.
+# The README's table: behaviour cloning ([futurex_k2], [ltf]), the K ablation, and each DAgger round
+# (the third, FutureX-only, was run on town01_like only).
 DEFAULT_CELLS = ",".join([
     "ltf:instant:2:ltf", "futurex:instant:2:futurex_k2", "futurex:thinking:2:futurex_k2", "futurex:auto:2:futurex_k2",
     "futurex:thinking:4",
@@ -36,6 +37,7 @@ DEFAULT_CELLS = ",".join([
     "futurex:auto:2:futurex_k2_dagger",
     "ltf:instant:2:ltf_dagger2", "futurex:instant:2:futurex_k2_dagger2", "futurex:thinking:2:futurex_k2_dagger2",
     "futurex:auto:2:futurex_k2_dagger2",
+    "futurex:thinking:2:futurex_k2_dagger3", "futurex:auto:2:futurex_k2_dagger3",
 ])
 PAPER_COLUMNS = ("Ped", "Veh", "Stat", "Red", "Stop", "OR", "Dev", "TO", "Block")
 LABELS = {("ltf", "instant"): "LTF", ("futurex", "instant"): "FutureX-Instant",
