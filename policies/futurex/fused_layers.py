@@ -22,18 +22,13 @@ def _check(layer: nn.TransformerEncoderLayer | nn.TransformerDecoderLayer) -> No
         raise ValueError("fused_layers: only pre-norm (norm_first=True) GELU layers are supported")
 
 
-def _attention(mha: nn.MultiheadAttention, q_in: Tensor, kv_in: Tensor, self_attention: bool) -> Tensor:
-    """Multi-head attention of q_in [B, Lq, C] over kv_in [B, Lk, C] -> [B, Lq, C]."""
-    b, lq, c = q_in.shape
+def _self_attention(mha: nn.MultiheadAttention, x: Tensor) -> Tensor:
+    """Multi-head self-attention of x [B, L, C] -> [B, L, C]."""
+    b, n, c = x.shape
     h = mha.num_heads
-    w, bias = mha.in_proj_weight, mha.in_proj_bias  # [3C, C], [3C]
-    if self_attention:
-        q, k, v = F.linear(q_in, w, bias).view(b, lq, 3, h, c // h).permute(2, 0, 3, 1, 4)  # 3 × [B, H, Lq, C/H]
-    else:
-        q = F.linear(q_in, w[:c], bias[:c]).view(b, lq, h, c // h).transpose(1, 2)  # [B, H, Lq, C/H]
-        lk = kv_in.shape[1]
-        k, v = F.linear(kv_in, w[c:], bias[c:]).view(b, lk, 2, h, c // h).permute(2, 0, 3, 1, 4)  # [B, H, Lk, C/H]
-    o = F.scaled_dot_product_attention(q, k, v).transpose(1, 2).reshape(b, lq, c)  # [B, Lq, C]
+    qkv = F.linear(x, mha.in_proj_weight, mha.in_proj_bias)  # [B, L, 3C]
+    q, k, v = qkv.view(b, n, 3, h, c // h).permute(2, 0, 3, 1, 4)  # 3 × [B, H, L, C/H]
+    o = F.scaled_dot_product_attention(q, k, v).transpose(1, 2).reshape(b, n, c)  # [B, L, C]
     return F.linear(o, mha.out_proj.weight, mha.out_proj.bias)
 
 
@@ -71,7 +66,7 @@ def encoder_forward(encoder: nn.TransformerEncoder, x: Tensor) -> Tensor:
     """``encoder(x)`` for x [B, L, C], pre-norm layers then the final norm."""
     for layer in encoder.layers:
         _check(layer)
-        x = x + _attention(layer.self_attn, h := _norm(layer.norm1, x), h, self_attention=True)
+        x = x + _self_attention(layer.self_attn, _norm(layer.norm1, x))
         x = x + _feed_forward(layer, _norm(layer.norm2, x))
     return _norm(encoder.norm, x) if encoder.norm is not None else x
 
@@ -81,7 +76,7 @@ def decoder_forward(decoder: nn.TransformerDecoder, q: Tensor, memory: Tensor) -
     x = q
     for layer in decoder.layers:
         _check(layer)
-        x = x + _attention(layer.self_attn, h := _norm(layer.norm1, x), h, self_attention=True)
+        x = x + _self_attention(layer.self_attn, _norm(layer.norm1, x))
         x = x + query_side_attention(layer.multihead_attn, _norm(layer.norm2, x), memory)
         x = x + _feed_forward(layer, _norm(layer.norm3, x))
     return _norm(decoder.norm, x) if decoder.norm is not None else x
