@@ -21,7 +21,7 @@ from pathlib import Path
 
 import numpy as np
 
-from harness.cli import _kv  # the `run --policy-arg` parser: values typed as in YAML
+from harness.cli import policy_arg
 from harness.geometry import world_to_ego
 from harness.jobs import RouteJob, execute_job
 from harness.records import Snapshot
@@ -56,7 +56,7 @@ def main() -> None:
     ap.add_argument("--mode", default="thinking")
     ap.add_argument("--route-ids", default="", help="comma-separated (default: all routes of the suite)")
     ap.add_argument("--seeds", default="0")
-    ap.add_argument("--policy-arg", action="append", type=_kv, default=[], metavar="KEY=VALUE")
+    ap.add_argument("--policy-arg", action="append", type=policy_arg, default=[], metavar="KEY=VALUE")
     ap.add_argument("--out", type=Path, default=None)
     args = ap.parse_args()
 

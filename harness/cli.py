@@ -18,7 +18,8 @@ def _seeds(text: str) -> list[int]:
         raise argparse.ArgumentTypeError(f"--seeds must be comma-separated integers, got {text!r}") from exc
 
 
-def _kv(text: str) -> tuple[str, Any]:
+def policy_arg(text: str) -> tuple[str, Any]:
+    """argparse type of --policy-arg / --learner-arg: KEY=VALUE, the value typed as in YAML."""
     key, sep, value = text.partition("=")
     if not sep or not key:
         raise argparse.ArgumentTypeError(f"--policy-arg must be key=value, got {text!r}")
@@ -41,7 +42,7 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--routes", required=True, help="suite YAML path, or a bundled suite name (town05_like)")
     r.add_argument("--policy", default="futurex",
                    help="built-in (futurex, ltf, autopilot, constant-velocity) or package.module:Class / file.py:Class")
-    r.add_argument("--policy-arg", action="append", type=_kv, default=[], metavar="KEY=VALUE",
+    r.add_argument("--policy-arg", action="append", type=policy_arg, default=[], metavar="KEY=VALUE",
                    help="keyword argument for the policy constructor (repeatable)")
     r.add_argument("--mode", default="auto", choices=["instant", "thinking", "auto"])
     r.add_argument("--seeds", type=_seeds, default=[0], help="comma-separated seeds (default 0)")
@@ -84,7 +85,7 @@ def build_parser() -> argparse.ArgumentParser:
                    help="DAgger collection: this policy drives between autopilot take-overs (e.g. futurex); "
                         "only the autopilot's stretches give labels (default: the autopilot drives all)")
     c.add_argument("--learner-mode", default="instant", choices=["instant", "thinking", "auto"])
-    c.add_argument("--learner-arg", action="append", type=_kv, default=[], metavar="KEY=VALUE",
+    c.add_argument("--learner-arg", action="append", type=policy_arg, default=[], metavar="KEY=VALUE",
                    help="keyword argument for the learner's constructor (repeatable)")
     c.add_argument("--learner-s", default="2,5", metavar="MIN,MAX",
                    help="[s] learner window, uniform in MIN..MAX (default 2,5)")

@@ -46,10 +46,11 @@ def collect(suites: list[str], seeds: list[int], out: Path, workers: int, every:
             resolve_route(suite, spec)  # fail early on bad input
         for seed in seeds:
             for spec in suite.routes:
-                driver = ("autopilot", "auto", ()) if learner is None else (learner.policy, learner.mode, learner.kwargs)
-                jobs.append(RouteJob(str(resolve_suite_path(name)), spec.id, seed, driver[0], driver[1], "longest6",
-                                     policy_kwargs=driver[2], collect_dir=str(out / suite.name), collect_every=every,
-                                     handover=None if learner is None else learner.schedule(seed)))
+                policy, mode, kwargs, handover = (("autopilot", "auto", (), None) if learner is None else
+                                                  (learner.policy, learner.mode, learner.kwargs, learner.schedule(seed)))
+                jobs.append(RouteJob(str(resolve_suite_path(name)), spec.id, seed, policy, mode, "longest6",
+                                     policy_kwargs=kwargs, collect_dir=str(out / suite.name), collect_every=every,
+                                     handover=handover))
     todo = [j for j in jobs if not (Path(j.collect_dir) / f"{j.route_id}_seed{j.seed}.npz").is_file()]
     from tqdm import tqdm
 
