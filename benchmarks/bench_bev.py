@@ -18,8 +18,8 @@ from pathlib import Path
 import cv2
 import numpy as np
 
-from harness.bev import BevRenderer, BevSpec, save_bev_png
 from harness.records import Boxes, EgoState, Snapshot
+from harness.sense.bev import BevRenderer, BevSpec, save_bev_png
 from harness.sumo.netmap import load_static_map
 
 DT = 0.05  # [s] tick

@@ -21,10 +21,10 @@ from pathlib import Path
 
 import numpy as np
 
-from harness.cli import policy_arg
+from harness.commands.args import policy_arg
 from harness.geometry import world_to_ego
-from harness.jobs import RouteJob, execute_job
 from harness.records import Snapshot
+from harness.run.jobs import RouteJob, execute_job
 from harness.suite import load_suite, resolve_suite_path
 
 LANE_HALF_M = 1.5  # [m] |y| below this counts as in the ego's lane (front / rear)

@@ -5,7 +5,7 @@ slow down where the expert does?
 
 Uses the training cache (run `futurex-sumo collect` and `train` first), the same split by route as
 training. For every validation frame it compares the TransFuser target speed of the plan
-(harness.control.target_speed: ||w0 - w1|| / 0.5 s) with the expert's, overall and in the frames
+(harness.act.control.target_speed: ||w0 - w1|| / 0.5 s) with the expert's, overall and in the frames
 that matter for the collisions we see in closed loop: a vehicle box in the BEV 2.5–15 m straight
 ahead within ±1.5 m of the ego's axis. Prints a table; writes nothing.
 """
@@ -18,8 +18,8 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from harness.bev import CH, BevSpec
-from harness.control import BRAKE_SPEED_MPS, target_speed
+from harness.act.control import BRAKE_SPEED_MPS, target_speed
+from harness.sense.bev import CH, BevSpec
 from policies.futurex.data import split_by_route, unpack_bev
 from policies.futurex.policy import WEIGHTS_DIR, load_checkpoint
 from policies.futurex.train import Batcher, cached_arrays, load_train_config

@@ -25,8 +25,9 @@ import csv
 import dataclasses
 from pathlib import Path
 
-from harness.report import RouteRow, read_route_rows, summarize, write_summary
-from harness.run_command import RunRequest, run_suite
+from harness.commands.run import RunRequest, run_suite
+from harness.report.rows import RouteRow, read_route_rows
+from harness.report.summary import summarize, write_summary
 
 # The README's table: behaviour cloning ([futurex_k2], [ltf]), the K ablation, and each DAgger round
 # (the third, FutureX-only, was run on town01_like only).
@@ -122,10 +123,10 @@ def table_markdown(rows: list[RouteRow]) -> str:
 
 
 def latency_table(calls: int) -> tuple[list[dict[str, object]], str]:
-    """FutureX planner latency per mode [ms] (harness.bench.bench_planner) -> (CSV rows, markdown)."""
+    """FutureX planner latency per mode [ms] (harness.commands.bench.bench_planner) -> (CSV rows, markdown)."""
     import numpy as np
 
-    from harness.bench import bench_planner
+    from harness.commands.bench import bench_planner
 
     ms = bench_planner(calls)
     base = float(np.median(ms["planner_instant"]))
@@ -188,7 +189,7 @@ def main() -> int:
     seeds = tuple(int(s) for s in args.seeds.split(","))
     rows = run_cells(args.towns.split(","), cells, seeds, args.workers, args.out, args.report_only)
     args.out.mkdir(parents=True, exist_ok=True)
-    from harness.report import append_route_row
+    from harness.report.rows import append_route_row
 
     combined = args.out / "routes.csv"
     combined.unlink(missing_ok=True)

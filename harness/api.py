@@ -34,7 +34,7 @@ class RouteInfo:
 class Observation:
     """What a policy sees every planning tick (ego frame: x forward, y left, metres)."""
 
-    bev: np.ndarray  # uint8 [C, H, W] (see harness.bev.CHANNELS)
+    bev: np.ndarray  # uint8 [C, H, W] (see harness.sense.bev.CHANNELS)
     channels: tuple[str, ...]  # [C] channel names
     speed: float  # [m/s]
     target_point: np.ndarray  # float32 [2] ego frame [m]

@@ -1,4 +1,4 @@
-"""``.net.xml`` (+ ``.poly.xml``) -> :class:`harness.static_map.StaticMap`, through sumolib.
+"""``.net.xml`` (+ ``.poly.xml``) -> :class:`harness.sense.static_map.StaticMap`, through sumolib.
 
 sumolib only (a pure-Python XML reader), never libsumo, so the map can be built in any
 process (the planner, the data loader) without a running simulation.
@@ -29,7 +29,7 @@ from pathlib import Path
 import numpy as np
 import sumolib
 
-from harness.static_map import LaneGeom, StaticMap, StaticPolygon, StopLine
+from harness.sense.static_map import LaneGeom, StaticMap, StaticPolygon, StopLine
 
 DRIVABLE_VCLASS = "passenger"  # a lane is drivable when it allows this SUMO vClass
 WALKABLE_VCLASS = "pedestrian"  # ... and walkable when it allows this one

@@ -2,24 +2,25 @@
 
 Each scenario arms when the ego's route progress reaches ``at − lead`` metres and then runs
 a small deterministic script through libsumo. The director is owned by ``World``.
+
+One cohesive thing, hence its length: the director and one small state machine per scenario type (seven),
+which share its spawning, clearing and timing helpers.
 """
 
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Any
+from typing import Any, Protocol
 
 import numpy as np
 
-from harness.observation import RouteTracker
 from harness.records import Boxes, EgoState
 from harness.route import Route
+from harness.sense.observation import RouteTracker
 from harness.suite import ScenarioSpec
 from harness.sumo.frames import front_from_centre, sumo_angle_from_yaw
-
-if TYPE_CHECKING:
-    from harness.sumo.world import World
+from harness.sumo.traffic import BackgroundTraffic
 
 LEAD_BRAKE_GAP_M = 22.0  # [m] leader inserted this far ahead of the ego
 LEAD_BRAKE_AFTER_S = 2.5  # [s] the leader brakes this long after insertion
@@ -46,6 +47,23 @@ TRIGGER_LEAD_M = {  # [m] how far before ``at`` each scenario arms
 }
 
 
+class ScenarioHost(Protocol):
+    """What a ScenarioDirector needs of the world it stages scenarios in (``harness.sumo.world.World``).
+
+    A protocol, so that this module does not import the world that imports it."""
+
+    sim: Any  # the libsumo module
+    via_tls: dict[str, str]  # internal (via) lane id -> id of the signal controlling it
+    walk_edges: list[str]  # edges pedestrians may walk
+    traffic: BackgroundTraffic
+    static_ids: set[str]  # parked/static scenario vehicles (obstacles)
+    scenario_vehicles: set[str]
+    scenario_persons: set[str]
+
+    @property
+    def time(self) -> float: ...  # [s] simulation time
+
+
 @dataclass
 class _Active:
     spec: ScenarioSpec
@@ -56,7 +74,7 @@ class _Active:
 
 
 class ScenarioDirector:
-    def __init__(self, world: World, route: Route, specs: tuple[ScenarioSpec, ...], rng: np.random.Generator):
+    def __init__(self, world: ScenarioHost, route: Route, specs: tuple[ScenarioSpec, ...], rng: np.random.Generator):
         self.world, self.sim, self.route, self.rng = world, world.sim, route, rng
         self.tracker = RouteTracker(route)
         self.waiting = sorted(specs, key=lambda s: s.at)

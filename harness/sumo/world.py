@@ -2,6 +2,9 @@
 
 One simulation per process (libsumo is a process-global singleton). Units and frames are
 converted here (see ``frames.py``); everything returned is in our frame and SI units.
+
+One cohesive thing, hence its length: the World's life cycle (start, insert the ego, step, snapshot,
+hand over, close) around one libsumo simulation.
 """
 
 from __future__ import annotations
@@ -14,12 +17,13 @@ from typing import Any
 
 import numpy as np
 
-from harness.observation import RouteTracker
 from harness.records import Boxes, EgoState, LinkAhead, Snapshot
 from harness.route import Route
+from harness.sense.observation import RouteTracker
 from harness.suite import ScenarioSpec
 from harness.sumo.frames import centre_from_front, front_from_centre, sumo_angle_from_yaw, yaw_from_sumo_angle
 from harness.sumo.guard import autopilot_hazard
+from harness.sumo.scenarios import ScenarioDirector
 from harness.sumo.traffic import BackgroundTraffic
 
 EGO_ID = "ego"
@@ -177,13 +181,11 @@ class World:
         if not controlled:
             self._ego = self._read_ego()
         if self._scenario_specs:
-            from harness.sumo.scenarios import ScenarioDirector
-
             self.director = ScenarioDirector(self, route, self._scenario_specs, np.random.default_rng(self.cfg.seed + 1))
         return self._ego
 
     def handover(self, controlled: bool, route_index: int) -> bool:
-        """Change mid-episode who drives the ego (DAgger collection, harness.dagger).
+        """Change mid-episode who drives the ego (DAgger collection, harness.run.dagger).
 
         ``controlled=False`` hands the ego, where the harness left it and at its speed, to SUMO's
         driver model with the autopilot's guard (watching the route from ``route_index`` on);

@@ -21,12 +21,12 @@ from typing import Any
 
 import numpy as np
 
-from harness.bev import CHANNELS, BevRenderer, BevSpec
-from harness.episode_io import load_episode, load_extra, load_meta
 from harness.geometry import world_to_ego, wrap_angle
-from harness.observation import RouteTracker
 from harness.records import EgoState, Snapshot
 from harness.route import Route
+from harness.run.episode_io import load_episode, load_extra, load_meta
+from harness.sense.bev import CHANNELS, BevRenderer, BevSpec
+from harness.sense.observation import RouteTracker
 from harness.suite import load_suite
 from harness.sumo.netmap import load_static_map
 
@@ -81,7 +81,7 @@ def usable_episode(meta: dict[str, Any]) -> bool:
 def label_ok_frames(expert_step: np.ndarray | None, n: int, horizon: int) -> np.ndarray:
     """bool [n]: the motion over steps f … f+T−1 (saved frame f to f+T) was all the expert's.
 
-    expert_step: bool [n] (DAgger episodes, harness.dagger.expert_steps) or None (autopilot
+    expert_step: bool [n] (DAgger episodes, harness.run.dagger.expert_steps) or None (autopilot
     episodes: every step is the expert's). Frames without T later frames are False.
     """
     ok = np.ones(n, dtype=bool) if expert_step is None else np.asarray(expert_step, dtype=bool)[:n]

@@ -38,7 +38,7 @@ N_COMMANDS = 4  # 0 lane-follow, 1 left, 2 right, 3 straight (harness.Observatio
 class FutureXConfig:
     """Architecture of FutureX / LTF; saved as JSON beside every checkpoint."""
 
-    bev_channels: int = 14  # C_in, len(harness.bev.CHANNELS)
+    bev_channels: int = 14  # C_in, len(harness.sense.bev.CHANNELS)
     bev_size: int = 128  # [px] H = W of the BEV
     token_dim: int = 128  # C, width of every latent token
     grid: int = 8  # BEV tokens per side (grid² of the L tokens)

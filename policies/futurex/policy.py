@@ -4,7 +4,7 @@ A checkpoint is two files side by side:
 
 - ``<name>.pt``: a plain state dict (tensors only), read with ``torch.load(weights_only=True)``;
 - ``<name>.json``: the manifest: ``format``, ``kind`` (futurex | ltf), ``model`` (FutureXConfig
-  fields), ``T``, ``K``, ``bev`` (harness.bev.BevSpec.manifest() of the training data),
+  fields), ``T``, ``K``, ``bev`` (harness.sense.bev.BevSpec.manifest() of the training data),
   ``parameters``, ``torch``, ``commit``, and whatever the trainer adds (``training_data`` …).
 
 Loading checks the BEV manifest against this harness's renderer (channel names and order,
@@ -26,7 +26,7 @@ import numpy as np
 import torch
 
 from harness import Observation, Plan, RouteInfo
-from harness.bev import BEV_VERSION, BevSpec
+from harness.sense.bev import BEV_VERSION, BevSpec
 from policies.futurex.creep import StuckDetector, creep_waypoints
 from policies.futurex.model import MODES, FutureX, FutureXConfig, count_parameters
 
@@ -117,7 +117,7 @@ def check_bev_manifest(manifest: Mapping[str, Any], cfg: FutureXConfig, where: s
     if not isinstance(bev, Mapping):
         raise CheckpointError(f"{where}: manifest lacks field 'bev' (the BEV channel manifest)")
     try:
-        spec = BevSpec.from_manifest(bev)  # channel names and order must be harness.bev.CHANNELS
+        spec = BevSpec.from_manifest(bev)  # channel names and order must be harness.sense.bev.CHANNELS
     except ValueError as exc:
         raise CheckpointError(f"{where}: {exc}") from None
     if spec.version != BEV_VERSION:

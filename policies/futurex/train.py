@@ -19,7 +19,7 @@ import numpy as np
 import torch
 import yaml
 
-from harness.episode_io import load_meta
+from harness.run.episode_io import load_meta
 from policies.futurex.data import (
     DataConfig,
     DatasetArrays,

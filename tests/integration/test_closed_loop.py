@@ -16,10 +16,10 @@ from pathlib import Path
 import pytest
 import yaml
 
-from harness.jobs import JobResult, RouteJob, execute_job
-from harness.report import read_infractions, read_route_rows
-from harness.run_command import RunRequest, run_suite
-from harness.scoring import PENALTY_COLLISION_VEHICLE, PENALTY_STOP, PENALTY_TRAFFIC_LIGHT, PROFILES
+from harness.commands.run import RunRequest, run_suite
+from harness.metrics.scoring import PENALTY_COLLISION_VEHICLE, PENALTY_STOP, PENALTY_TRAFFIC_LIGHT, PROFILES
+from harness.report.rows import read_infractions, read_route_rows
+from harness.run.jobs import JobResult, RouteJob, execute_job
 from harness.suite import load_suite
 from harness.sumo.routing import resolve_route
 from harness.sumo.world import EGO_ID, World
@@ -33,7 +33,7 @@ NEVER_MOVING = f"{PLUGINS / 'scripted.py'}:NeverMoving"
 STRAIGHT_AHEAD = f"{PLUGINS / 'scripted.py'}:StraightAhead"
 STOP_THEN_GO = f"{PLUGINS / 'scripted.py'}:StopThenGo"
 
-# SPEC §8 routes.csv columns, copied from the spec (not from harness.report)
+# SPEC §8 routes.csv columns, copied from the spec (not from harness.report.rows)
 SPEC_ROUTE_COLUMNS = (
     "suite route_id seed policy mode scoring status termination DS RC IS route_length_m km_driven "
     "collisions_pedestrian collisions_vehicle collisions_layout red_light stop_infraction outside_route_lanes_m "

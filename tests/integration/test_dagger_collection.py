@@ -7,9 +7,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from harness.dagger import HandoverSchedule, expert_steps
-from harness.episode_io import load_episode, load_extra, load_meta
-from harness.jobs import RouteJob, execute_job
+from harness.run.dagger import HandoverSchedule, expert_steps
+from harness.run.episode_io import load_episode, load_extra, load_meta
+from harness.run.jobs import RouteJob, execute_job
 from policies.futurex.data import label_ok_frames
 
 pytestmark = pytest.mark.integration

@@ -1,6 +1,6 @@
 """Faults (SPEC §9): a misbehaving planner fails its route's row, the suite goes on; bad input fails fast.
 
-First the planner process on its own (harness.planner.RemotePolicy, no SUMO): each fault
+First the planner process on its own (harness.run.planner.remote.RemotePolicy, no SUMO): each fault
 gives its PlannerFailure reason. Then real SUMO suites on the tiny networks of conftest.py
 with the plug-ins of plugins/faulty.py: every route gets a ``Failed - planner ...`` row with
 its partial scores and the run exits 0; malformed input exits 2 naming the file.
@@ -17,11 +17,13 @@ import numpy as np
 import pytest
 
 from harness.api import Observation, RouteInfo
-from harness.bev import CHANNELS
-from harness.episode import PlannerFailure
-from harness.planner import PlannerStartError, RemotePolicy, read_planner_stats
-from harness.report import read_route_rows
-from harness.run_command import RunRequest, run_suite
+from harness.commands.run import RunRequest, run_suite
+from harness.report.planner_stats import read_planner_stats
+from harness.report.rows import read_route_rows
+from harness.run.episode import PlannerFailure
+from harness.run.planner.remote import RemotePolicy
+from harness.run.planner.wire import PlannerStartError
+from harness.sense.bev import CHANNELS
 
 pytestmark = pytest.mark.integration
 

@@ -11,9 +11,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from harness.bev import CH, ON, BevRenderer, BevSpec, pose_to_pixel
 from harness.records import Boxes, EgoState, Snapshot
-from harness.static_map import StaticMap
+from harness.sense.bev import CH, ON, BevRenderer, BevSpec, pose_to_pixel
+from harness.sense.static_map import StaticMap
 from harness.sumo.netmap import load_static_map
 
 pytestmark = pytest.mark.integration

@@ -20,7 +20,7 @@ shapely = pytest.importorskip("shapely")
 from shapely.geometry import LineString, Polygon  # noqa: E402
 from shapely.strtree import STRtree  # noqa: E402
 
-from harness.netbuild import NetBuildError, build_networks, find_netconvert  # noqa: E402
+from harness.sumo.netbuild import NetBuildError, build_networks, find_netconvert  # noqa: E402
 
 pytestmark = pytest.mark.integration
 
@@ -198,7 +198,7 @@ def test_polygons_clear_of_lanes_and_junctions(town):
 @pytest.mark.parametrize("town", TOWNS)
 def test_polygon_clearances(town):
     """Buildings >= 3 m from every lane / sidewalk / junction; poles 1-2 m outside the road edge."""
-    from harness.netbuild import road_area
+    from harness.sumo.netbuild import road_area
 
     net = sumolib.net.readNet(str(NETWORKS / f"{town}.net.xml"), withInternal=True, withPedestrianConnections=True)
     road = road_area(net)
@@ -213,8 +213,8 @@ def test_polygon_clearances(town):
 
 
 def test_describe_suite_lists_every_route_as_the_harness_measures_it():
+    from harness.report.suite_info import describe_suite, summarise_suite
     from harness.suite import load_suite
-    from harness.suite_info import describe_suite, summarise_suite
     from harness.sumo.routing import resolve_route
 
     text = describe_suite("ci")
@@ -229,7 +229,7 @@ def test_describe_suite_lists_every_route_as_the_harness_measures_it():
 
 def test_plot_suite_writes_a_png(tmp_path):
     pytest.importorskip("matplotlib")
-    from harness.suite_info import plot_suite
+    from harness.report.suite_info import plot_suite
 
     out = plot_suite("ci", tmp_path / "ci.png", dpi=40)
     assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"

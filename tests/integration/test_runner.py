@@ -1,4 +1,4 @@
-"""The suite runner (harness.runner): dead workers, kill + --resume, the Ray backend, report figures.
+"""The suite runner (harness.run.runner): dead workers, kill + --resume, the Ray backend, report figures.
 
 Real SUMO on conftest.py's tiny grid; constant-velocity or the faulty plug-ins drive.
 """
@@ -16,11 +16,11 @@ from pathlib import Path
 import pytest
 import yaml
 
-from harness.jobs import RouteJob
-from harness.planner import read_planner_stats
-from harness.report import read_infractions, read_route_rows
-from harness.run_command import RunRequest, run_suite
-from harness.runner import BackendError, run_jobs
+from harness.commands.run import RunRequest, run_suite
+from harness.report.planner_stats import read_planner_stats
+from harness.report.rows import read_infractions, read_route_rows
+from harness.run.jobs import RouteJob
+from harness.run.runner import BackendError, run_jobs
 
 pytestmark = pytest.mark.integration
 

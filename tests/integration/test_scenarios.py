@@ -3,7 +3,7 @@ front of the ego, and the same seed reproduces it exactly.
 
 Every test writes a small suite on a bundled town (ci_town, or town05_like for the
 multi-lane cut-in), with one scenario triggered early on a short route and no background
-traffic, runs it through :func:`harness.jobs.execute_job` with ``keep_snapshots=True`` and
+traffic, runs it through :func:`harness.run.jobs.execute_job` with ``keep_snapshots=True`` and
 inspects the snapshots in the ego frame. Junction scenarios also record, through the
 ``world_factory`` hook, the lane and next-signal state of every scenario vehicle per step
 (a snapshot gives boxes, not lanes). The autopilot (SUMO drives the ego) is used unless the
@@ -23,8 +23,8 @@ import pytest
 import sumolib
 import yaml
 
-from harness.jobs import JobResult, RouteJob, execute_job
 from harness.records import Snapshot
+from harness.run.jobs import JobResult, RouteJob, execute_job
 from harness.sumo.world import EGO_ID, World
 
 pytestmark = pytest.mark.integration

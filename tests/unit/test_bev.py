@@ -9,7 +9,8 @@ import cv2
 import numpy as np
 import pytest
 
-from harness.bev import (
+from harness.records import Boxes, EgoState, LinkAhead, Snapshot
+from harness.sense.bev import (
     CH,
     CHANNELS,
     ON,
@@ -21,8 +22,7 @@ from harness.bev import (
     pose_to_pixel,
     save_bev_png,
 )
-from harness.records import Boxes, EgoState, LinkAhead, Snapshot
-from harness.static_map import LaneGeom, StaticMap, StopLine
+from harness.sense.static_map import LaneGeom, StaticMap, StopLine
 
 LANE_W = 3.5  # [m]
 EGO = EgoState(x=0.0, y=-1.5, yaw=0.0, speed=5.0)  # near the centre of lane e_0, facing +x

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from harness.compare import COUNT_FLOOR, ROUTE_DS_FLOOR, compare_rows
+from harness.report.compare import COUNT_FLOOR, ROUTE_DS_FLOOR, compare_rows
 from tests.unit.test_report import make_row
 
 

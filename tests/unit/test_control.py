@@ -1,4 +1,4 @@
-"""Closed-loop tests of harness.control without any simulator.
+"""Closed-loop tests of harness.act.control without any simulator.
 
 A toy planner re-plans from a reference path every control tick (or every 2 ticks,
 re-projected, as the harness does at plan_every = 2): the next 8 path points at 0.5 s
@@ -27,7 +27,7 @@ import math
 import numpy as np
 import pytest
 
-from harness.control import (
+from harness.act.control import (
     MAX_STEER_RAD,
     Controller,
     ControllerConfig,

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from harness import Observation
-from harness.bev import CHANNELS
+from harness.sense.bev import CHANNELS
 from policies.futurex.creep import CREEP_FOR_S, STUCK_AFTER_S, StuckDetector, creep_waypoints
 
 ROUTE = np.stack([np.arange(64.0), np.zeros(64)], axis=1).astype(np.float32)  # straight ahead, ego frame

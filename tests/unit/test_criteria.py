@@ -15,11 +15,14 @@ from collections.abc import Sequence
 import numpy as np
 import pytest
 
-from harness import criteria as C
-from harness.criteria import Criteria, evaluate
+from harness.metrics import collisions as CO
+from harness.metrics import criteria as C
+from harness.metrics import route_progress as RP
+from harness.metrics import signals as SG
+from harness.metrics.criteria import Criteria, evaluate
 from harness.records import Boxes, EgoState, InfractionEvent, LinkAhead, Snapshot
 from harness.route import Route, route_time_limit
-from harness.static_map import LaneGeom, StaticMap, StaticPolygon, StopLine
+from harness.sense.static_map import LaneGeom, StaticMap, StaticPolygon, StopLine
 
 
 def _lane(lane_id: str, pts: list[tuple[float, float]], *, drivable: bool = True) -> LaneGeom:
@@ -158,7 +161,7 @@ def test_vehicle_not_touching_is_no_collision() -> None:
 def test_pedestrian_box_inflated_to_0p4m() -> None:
     # 0.2 m pedestrian centred 0.15 m past the ego front (12.45): spans 12.5-12.7 as is,
     # 12.4-12.8 once inflated to 0.4 m, so it touches only once inflated
-    assert C.PEDESTRIAN_MIN_SIZE_M == 0.4
+    assert CO.PEDESTRIAN_MIN_SIZE_M == 0.4
     ped = boxes(("p1", 12.6, 0.0), length=0.2, width=0.2)
     crit = run([snap(0.0, 10.0, pedestrians=ped)])
     assert kinds(crit) == ["collisions_pedestrian"]
@@ -564,9 +567,9 @@ def test_infraction_kinds_are_the_leaderboard_nine() -> None:
 
 
 def test_leaderboard_constants() -> None:
-    assert (C.COLLISION_MIN_AREA_M, C.COLLISION_MAX_AREA_M, C.COLLISION_MAX_ID_TIME_S) == (3, 5, 5)
-    assert (C.RED_LIGHT_DISTANCE_M, C.STOP_PROXIMITY_M, C.STOP_SPEED_MPS) == (15, 4, 0.1)
-    assert (C.OUTSIDE_ALLOWED_M, C.WRONG_WAY_MIN_DEG, C.OUTSIDE_WINDOW) == (1.3, 120, 3)
-    assert (C.COMPLETION_WINDOW, C.COMPLETION_DISTANCE_M, C.COMPLETION_PERCENT) == (2, 10, 99)
-    assert (C.IN_ROUTE_WINDOW, C.ROUTE_DEVIATION_M, C.ROUTE_UNSAFE_M) == (5, 30, 15)
-    assert (C.ROUTE_MAX_OUT_PERCENT, C.BLOCKED_SPEED_MPS, C.BLOCKED_TIME_S) == (30, 0.1, 180)
+    assert (CO.COLLISION_MIN_AREA_M, CO.COLLISION_MAX_AREA_M, CO.COLLISION_MAX_ID_TIME_S) == (3, 5, 5)
+    assert (SG.RED_LIGHT_DISTANCE_M, SG.STOP_PROXIMITY_M, SG.STOP_SPEED_MPS) == (15, 4, 0.1)
+    assert (RP.OUTSIDE_ALLOWED_M, RP.WRONG_WAY_MIN_DEG, RP.OUTSIDE_WINDOW) == (1.3, 120, 3)
+    assert (RP.COMPLETION_WINDOW, RP.COMPLETION_DISTANCE_M, RP.COMPLETION_PERCENT) == (2, 10, 99)
+    assert (RP.IN_ROUTE_WINDOW, RP.ROUTE_DEVIATION_M, RP.ROUTE_UNSAFE_M) == (5, 30, 15)
+    assert (RP.ROUTE_MAX_OUT_PERCENT, RP.BLOCKED_SPEED_MPS, RP.BLOCKED_TIME_S) == (30, 0.1, 180)

@@ -7,7 +7,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from harness.dagger import HandoverSchedule, expert_drives, expert_steps
+from harness.run.dagger import HandoverSchedule, expert_drives, expert_steps
 from policies.futurex.data import label_ok_frames
 from policies.futurex.train import load_caches
 
@@ -85,7 +85,7 @@ def test_caches_of_several_roots_load_as_one_dataset_with_episodes_kept_apart(tm
 @pytest.mark.parametrize("learner_s", ["5,2", "3", "a,b"])
 def test_collect_rejects_a_bad_learner_window_naming_it(learner_s: str, capsys: pytest.CaptureFixture[str]) -> None:
     from harness.cli import build_parser
-    from harness.collect import collect_command
+    from harness.commands.collect import main as collect_command
 
     args = build_parser().parse_args(["collect", "--learner", "futurex", "--learner-s", learner_s])
     assert collect_command(args) == 2

@@ -6,8 +6,8 @@ from pathlib import Path
 
 import numpy as np
 
-from harness.episode_io import load_episode, save_episode
 from harness.records import Boxes, EgoState, LinkAhead, Snapshot
+from harness.run.episode_io import load_episode, save_episode
 
 
 def _boxes(ids: tuple[str, ...], x0: float) -> Boxes:

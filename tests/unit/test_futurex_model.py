@@ -13,7 +13,7 @@ import pytest
 import torch
 
 from harness import Observation, Plan
-from harness.bev import CHANNELS
+from harness.sense.bev import CHANNELS
 from policies.futurex.losses import futurex_loss
 from policies.futurex.model import FutureX, FutureXConfig, count_parameters, parameter_breakdown
 from policies.futurex.policy import (

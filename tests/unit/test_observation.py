@@ -7,9 +7,9 @@ import math
 import numpy as np
 import pytest
 
-from harness.observation import ROUTE_AHEAD_POINTS, TARGET_MIN_DIST_M, TARGET_SPACING_M, RouteTracker
 from harness.records import EgoState
 from harness.route import COMMAND_LANE_FOLLOW, COMMAND_LEFT, Route
+from harness.sense.observation import ROUTE_AHEAD_POINTS, TARGET_MIN_DIST_M, TARGET_SPACING_M, RouteTracker
 
 
 def _route(points: np.ndarray, commands: np.ndarray | None = None) -> Route:

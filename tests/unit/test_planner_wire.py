@@ -1,4 +1,4 @@
-"""The planner wire format (harness.planner): encode/decode round trips, no processes."""
+"""The planner wire format (harness.run.planner.wire): encode/decode round trips, no processes."""
 
 from __future__ import annotations
 
@@ -8,9 +8,9 @@ from multiprocessing.shared_memory import SharedMemory
 import numpy as np
 import pytest
 
-from harness import planner as wire
 from harness.api import Observation, Plan, PlanError, RouteInfo
-from harness.bev import CHANNELS
+from harness.run.planner import wire
+from harness.sense.bev import CHANNELS
 
 
 def _obs(rng: np.random.Generator, c: int = len(CHANNELS), size: int = 32, m: int = 64) -> Observation:

@@ -1,4 +1,4 @@
-"""Tests of harness.report: durable CSV appends, summary numbers by hand, leaderboard JSON."""
+"""Tests of harness.report (csv_files, rows, summary, leaderboard): durable CSV appends, summary numbers by hand, leaderboard JSON."""
 
 from __future__ import annotations
 
@@ -16,30 +16,30 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from harness.metrics.statuses import STATUS_COMPLETED, STATUS_DEVIATED
 from harness.records import InfractionEvent
-from harness.report import (
-    INFRACTION_COLUMNS,
+from harness.report.leaderboard import (
     LEADERBOARD_INFRACTION_KEYS,
     LEADERBOARD_LABELS,
+    build_simulation_results,
+    write_routes_xml,
+    write_simulation_results,
+)
+from harness.report.rows import (
+    INFRACTION_COLUMNS,
     ROUTE_COLUMNS,
     ROUTE_CSV_HEADER,
-    STATUS_COMPLETED,
-    STATUS_DEVIATED,
     InfractionRow,
     RouteRow,
     append_infractions,
     append_route_row,
-    build_simulation_results,
     done_run_keys,
     group_infractions,
     read_infractions,
     read_route_rows,
     run_key,
-    summarize,
-    write_routes_xml,
-    write_simulation_results,
-    write_summary,
 )
+from harness.report.summary import summarize, write_summary
 
 SPEC_ROUTE_COLUMNS = (
     "suite, route_id, seed, policy, mode, scoring, status, termination, DS, RC, IS, route_length_m, km_driven, "

@@ -7,11 +7,9 @@ import math
 import numpy as np
 import pytest
 
-from harness import scoring as S
-from harness.criteria import INFRACTION_KINDS, evaluate
-from harness.records import Boxes, EgoState, InfractionEvent, Snapshot
-from harness.route import Route
-from harness.scoring import (
+from harness.metrics import scoring as S
+from harness.metrics.criteria import INFRACTION_KINDS, evaluate
+from harness.metrics.scoring import (
     PROFILES,
     RouteScore,
     ScoringProfile,
@@ -21,7 +19,9 @@ from harness.scoring import (
     score_route,
     suite_stats,
 )
-from harness.static_map import LaneGeom, StaticMap
+from harness.records import Boxes, EgoState, InfractionEvent, Snapshot
+from harness.route import Route
+from harness.sense.static_map import LaneGeom, StaticMap
 
 LB10 = PROFILES["leaderboard-1.0"]
 L6 = PROFILES["longest6"]

@@ -1,7 +1,7 @@
 # FutureX K = 2 fine-tuned with DAgger data (issue 4: covariate shift). One DAgger iteration:
 #   futurex-sumo collect --seeds 100,101 --learner futurex --learner-mode thinking --out data/dagger_futurex
 # The shipped futurex_k2 drives; every 2-5 s the autopilot takes over for 6 s from wherever the
-# learner left the ego, and only those autopilot stretches give labels (harness/dagger.py).
+# learner left the ego, and only those autopilot stretches give labels (harness/run/dagger.py).
 name: futurex_k2_dagger
 kind: futurex
 data_root: data/expert

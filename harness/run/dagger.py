@@ -5,7 +5,7 @@ takes over from exactly the state the learner left it in and drives ``expert_s``
 learner again, and so on. Frames whose next T · 0.5 s were driven by the autopilot get the
 autopilot's poses as labels: expert answers in the states the learner itself reaches (too fast
 into a turn, too close to a leader), which plain behaviour cloning never sees. Pure code; the
-episode loop (harness.episode) asks ``expert_drives(t)`` every tick.
+episode loop (harness.run.episode) asks ``expert_drives(t)`` every tick.
 """
 
 from __future__ import annotations

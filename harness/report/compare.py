@@ -15,13 +15,11 @@ where σ is the sample std over the reference's seeds (0 with one seed).
 
 from __future__ import annotations
 
-import argparse
-import math
 from dataclasses import dataclass
 
 import numpy as np
 
-from harness.report import RouteRow, read_route_rows
+from harness.report.rows import RouteRow
 
 SUITE_DS_SIGMAS = 2.0
 SUITE_DS_FLOOR = 8.0  # [DS points]
@@ -89,23 +87,3 @@ def format_checks(checks: list[Check], only_failed: bool = False) -> str:
         lines.append(f"{c.what:<46} {c.reference:>10.2f} {c.candidate:>10.2f} {c.limit:>9.2f}  "
                      f"{'ok' if c.ok else 'REGRESSED'}")
     return "\n".join(lines)
-
-
-def compare_command(args: argparse.Namespace) -> int:
-    ref = read_route_rows(args.reference)
-    cand_path = args.candidate / "routes.csv" if args.candidate.is_dir() else args.candidate
-    if not ref:
-        raise FileNotFoundError(f"{args.reference}: no reference rows")
-    if not cand_path.is_file():
-        raise FileNotFoundError(f"{cand_path}: no candidate routes.csv")
-    cand = read_route_rows(cand_path)
-    checks = compare_rows(ref, cand)
-    print(format_checks(checks, only_failed=not args.verbose))
-    bad = [c for c in checks if not c.ok]
-    n_ref = len({r.seed for r in ref})
-    print(f"{len(checks) - len(bad)}/{len(checks)} checks passed (reference: {len(ref)} route runs over "
-          f"{n_ref} seed{'s' if n_ref != 1 else ''}; candidate: {len(cand)} route runs)")
-    if bad:
-        print("REGRESSION: the candidate is worse than the reference beyond the stated tolerances")
-        return 1
-    return 0 if all(math.isfinite(c.candidate) for c in checks) else 1

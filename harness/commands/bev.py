@@ -6,12 +6,25 @@ import argparse
 from collections import deque
 from pathlib import Path
 
-from harness.bev import BevRenderer, BevSpec, save_bev_png
-from harness.observation import RouteTracker
 from harness.records import Snapshot
+from harness.sense.bev import BevRenderer, BevSpec, save_bev_png
+from harness.sense.observation import RouteTracker
 from harness.suite import SuiteError, load_suite
 from harness.sumo.netmap import load_static_map
 from harness.sumo.routing import resolve_route
+
+NAME = "bev"
+HELP = 'write a BEV PNG of a route at a given time, for a person to look at'
+
+
+def add_arguments(p: argparse.ArgumentParser) -> None:
+    """The ``bev`` subcommand's flags."""
+    p.add_argument("--routes", required=True)
+    p.add_argument("--route-id", required=True)
+    p.add_argument("--time", type=float, default=10.0, help="[s] sim time after the ego's start (autopilot drives)")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--out", type=Path, default=Path("bev.png"))
+
 
 HISTORY_TICKS = 21
 
@@ -48,7 +61,7 @@ def render_route_bev(routes: str, route_id: str, time_s: float, seed: int, out: 
     return out
 
 
-def bev_command(args: argparse.Namespace) -> int:
+def main(args: argparse.Namespace) -> int:
     path = render_route_bev(args.routes, args.route_id, args.time, args.seed, args.out)
     print(f"wrote {path}")
     return 0

@@ -19,8 +19,7 @@ from multiprocessing.connection import Connection, wait
 from pathlib import Path
 from typing import Any
 
-from harness.jobs import JobResult, RouteJob, config_hash, execute_job, harness_version
-from harness.report import (
+from harness.report.rows import (
     InfractionRow,
     RouteRow,
     append_infractions,
@@ -29,6 +28,7 @@ from harness.report import (
     read_route_rows,
     run_key,
 )
+from harness.run.jobs import JobResult, RouteJob, config_hash, execute_job, harness_version
 
 WORKER_POLL_S = 0.5  # [s] how often the supervisor checks for dead workers (and workers for a dead supervisor)
 BACKENDS = ("local", "ray")
@@ -37,6 +37,11 @@ RAY_INSTALL_HINT = "pip install 'futurex-sumo[ray]'"
 
 class BackendError(ValueError):
     """A backend that cannot run here (unknown, or Ray not installed / not reachable)."""
+
+
+def default_workers() -> int:
+    """Worker processes when --workers is not given: one per core."""
+    return max(os.cpu_count() or 1, 1)
 
 
 def _watch_parent(parent_pid: int) -> None:
@@ -86,7 +91,7 @@ def failed_result(job: RouteJob, reason: str, route_length_m: float = math.nan, 
 
 def _spawn(ctx: Any) -> _Worker:
     parent, child = ctx.Pipe()
-    # not a daemon: a worker starts its own planner processes (harness.planner.RemotePolicy)
+    # not a daemon: a worker starts its own planner processes (harness.run.planner.remote.RemotePolicy)
     proc = ctx.Process(target=_worker_main, args=(child, os.getpid()), daemon=False)
     proc.start()
     child.close()
@@ -242,7 +247,7 @@ def prune_unfinished(out: Path) -> None:
             _rewrite(path, lambda tmp: append_infractions(tmp, keep))
     path = out / "planner_stats.csv"
     if path.is_file():
-        from harness.planner import prune_planner_stats
+        from harness.report.planner_stats import prune_planner_stats
 
         prune_planner_stats(path, finished)
 

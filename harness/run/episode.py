@@ -10,15 +10,15 @@ from typing import Any, Protocol
 
 import numpy as np
 
+from harness.act.control import Controller, bicycle_step, reproject_waypoints
 from harness.api import Observation, Plan, PlanError, Policy, RouteInfo
-from harness.bev import CHANNELS, BevRenderer
-from harness.control import Controller, bicycle_step, reproject_waypoints
-from harness.criteria import Criteria
-from harness.dagger import HandoverSchedule, expert_drives
-from harness.observation import RouteTracker
+from harness.metrics.criteria import Criteria
+from harness.metrics.statuses import STATUS_COMPLETED, TERMINATION_STATUS
 from harness.records import EgoState, InfractionEvent, Snapshot
-from harness.report import STATUS_COMPLETED, TERMINATION_STATUS
 from harness.route import Route
+from harness.run.dagger import HandoverSchedule, expert_drives
+from harness.sense.bev import CHANNELS, BevRenderer
+from harness.sense.observation import RouteTracker
 
 HISTORY_TICKS = 21  # snapshots kept for the BEV's -0.5 s / -1.0 s channels at 20 Hz
 FRAME_EVERY_PLANS = 2  # video frames keep every n-th plan (10 Hz planning -> 5 fps)

@@ -9,8 +9,8 @@ import cv2
 import numpy as np
 
 from harness.api import Plan
-from harness.bev import CHANNELS, BevSpec, bev_to_rgb, ego_to_pixels
-from harness.episode import EpisodeLog
+from harness.run.episode import EpisodeLog
+from harness.sense.bev import CHANNELS, BevSpec, bev_to_rgb, ego_to_pixels
 
 VIDEO_SCALE = 3  # output pixels per BEV pixel
 MAX_FRAMES = 900  # longer episodes are subsampled evenly

@@ -1,5 +1,8 @@
 """Bird's-eye-view rasterizer (SPEC §5): Snapshot -> uint8 [14, H, W]. Pure numpy + cv2.
 
+One cohesive thing, hence its length: the channel manifest, the pixel convention, the static layers'
+pre-rendering and the per-tick actor drawing of one rasterizer.
+
 Pixel convention (tested in tests/unit/test_bev.py):
 
 - Ego frame: x forward, y left [m], origin at the ego's geometric centre.
@@ -30,7 +33,7 @@ import numpy as np
 
 from harness.geometry import box_corners, world_to_ego
 from harness.records import Boxes, EgoState, Snapshot
-from harness.static_map import StaticMap, StopLine
+from harness.sense.static_map import StaticMap, StopLine
 
 BEV_VERSION = "bev-v1"  # bump whenever what a channel means or how it is drawn changes
 CHANNELS: tuple[str, ...] = (

@@ -22,7 +22,7 @@ from types import MappingProxyType
 
 import numpy as np
 
-from harness.criteria import INFRACTION_KINDS, Criteria
+from harness.metrics.criteria import INFRACTION_KINDS, Criteria
 from harness.records import InfractionEvent
 
 PENALTY_COLLISION_PEDESTRIAN = 0.50  # (LB) leaderboard/utils/statistics_manager.py

@@ -11,20 +11,52 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from harness.jobs import JobResult, RouteJob
-from harness.report import (
-    RouteRow,
-    group_infractions,
-    read_infractions,
-    read_route_rows,
-    write_routes_xml,
-    write_simulation_results,
-    write_summary,
-)
+from harness.commands.args import policy_arg, seeds_list
+from harness.report.leaderboard import write_routes_xml, write_simulation_results
+from harness.report.rows import RouteRow, group_infractions, read_infractions, read_route_rows
+from harness.report.summary import write_summary
 from harness.route import Route
-from harness.runner import BackendError, check_backend, now_stamp, pending_jobs, run_jobs, write_result
+from harness.run.jobs import JobResult, RouteJob
+from harness.run.runner import (
+    BackendError,
+    check_backend,
+    default_workers,
+    now_stamp,
+    pending_jobs,
+    run_jobs,
+    write_result,
+)
 from harness.suite import Suite, SuiteError, load_suite
 from harness.sumo.routing import resolve_route
+
+NAME = "run"
+HELP = 'run a route suite with a policy and write CSV driving-score reports'
+
+
+def add_arguments(p: argparse.ArgumentParser) -> None:
+    """The ``run`` subcommand's flags."""
+    p.add_argument("--routes", required=True, help="suite YAML path, or a bundled suite name (town05_like)")
+    p.add_argument("--policy", default="futurex",
+                   help="built-in (futurex, ltf, autopilot, constant-velocity) or package.module:Class / file.py:Class")
+    p.add_argument("--policy-arg", action="append", type=policy_arg, default=[], metavar="KEY=VALUE",
+                   help="keyword argument for the policy constructor (repeatable)")
+    p.add_argument("--mode", default="auto", choices=["instant", "thinking", "auto"])
+    p.add_argument("--seeds", type=seeds_list, default=[0], help="comma-separated seeds (default 0)")
+    p.add_argument("--route-ids", default="", help="comma-separated subset of route ids")
+    p.add_argument("--workers", type=int, default=None, help="worker processes (default: cores; 0 = in-process)")
+    p.add_argument("--out", type=Path, default=None, help="output dir (default results/<suite>-<policy>-<mode>-<time>)")
+    p.add_argument("--resume", action="store_true", help="skip route runs already in OUT/routes.csv")
+    p.add_argument("--scoring", default="longest6", choices=["longest6", "leaderboard-1.0"])
+    p.add_argument("--video", action="store_true", help="write a BEV GIF per route")
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p.add_argument("--backend", default="local", choices=["local", "ray"],
+                   help="local worker processes (default) or one Ray task per route run (pip install 'futurex-sumo[ray]')")
+    p.add_argument("--ray-address", default=None, metavar="ADDR",
+                   help="Ray cluster to join (auto, host:6379, ray://host:10001); default: start a local Ray")
+    p.add_argument("--planner-timeout", type=float, default=1.0, metavar="S",
+                   help="[s] per plan() call; a slower planner fails its route (default 1.0)")
+    p.add_argument("--in-process-planner", action="store_true",
+                   help="run the policy inside the route's process (no planner process, no timeout, no isolation)")
 
 
 @dataclass(frozen=True)
@@ -95,7 +127,7 @@ def run_suite(req: RunRequest) -> Path:
     def on_result(job: RouteJob, res: JobResult) -> None:
         write_result(out, res)
         if req.video and res.log is not None:
-            from harness.video import write_route_gif
+            from harness.report.video import write_route_gif
 
             write_route_gif(out / "videos" / f"{job.route_id}_seed{job.seed}.gif", res.log)
         _route_map(out, suite, routes[job.route_id], job.seed, res.row, res.events,
@@ -114,7 +146,7 @@ def run_suite(req: RunRequest) -> Path:
     write_summary(out / "summary.csv", rows)
     infractions = group_infractions(read_infractions(out / "infractions.csv")) if (out / "infractions.csv").is_file() else {}
     write_simulation_results(out / "simulation_results.json", rows, infractions, suite.name, len(jobs))
-    from harness.plots import route_map_path, summary_png
+    from harness.report.plots import route_map_path, summary_png
 
     for row in rows:  # a resumed run: maps its killed predecessor had no time to draw
         if row.route_id in routes and not route_map_path(out, row.route_id, row.seed).exists():
@@ -126,7 +158,7 @@ def run_suite(req: RunRequest) -> Path:
 def _route_map(out: Path, suite: Suite, route: Route, seed: int, row: RouteRow, infractions: Sequence[Any],
                track: Any = None) -> None:
     """routes/<route_id>_seed<s>.png; a figure that cannot be drawn costs a warning, never the row."""
-    from harness.plots import route_map_png
+    from harness.report.plots import route_map_png
 
     try:
         route_map_png(out, suite, route, infractions, seed=seed, track=track, row=row)
@@ -142,12 +174,10 @@ def _progress(total: int, done: int, quiet: bool):  # type: ignore[no-untyped-de
     return tqdm(total=total, initial=done, desc="routes", unit="route", file=sys.stderr, dynamic_ncols=True)
 
 
-def run_command(args: argparse.Namespace) -> int:
-    from harness.cli import _default_workers
-
+def main(args: argparse.Namespace) -> int:
     req = RunRequest(
         routes=args.routes, policy=args.policy, mode=args.mode, seeds=tuple(args.seeds),
-        route_ids=tuple(r for r in args.route_ids.split(",") if r), workers=_default_workers() if args.workers is None else args.workers,
+        route_ids=tuple(r for r in args.route_ids.split(",") if r), workers=default_workers() if args.workers is None else args.workers,
         out=args.out, resume=args.resume, scoring=args.scoring, video=args.video,
         policy_kwargs=tuple(args.policy_arg), quiet=args.quiet,
         backend=args.backend, ray_address=args.ray_address, planner_timeout_s=args.planner_timeout,

@@ -14,15 +14,15 @@ from typing import Any
 
 import numpy as np
 
-from harness.bev import BevRenderer, BevSpec
-from harness.criteria import Criteria
-from harness.dagger import HandoverSchedule, expert_steps
-from harness.episode import EpisodeConfig, EpisodeLog, route_info, run_episode
+from harness.metrics.criteria import Criteria
+from harness.metrics.scoring import PROFILES, RouteScore, score_route
 from harness.records import InfractionEvent
-from harness.report import RouteRow
+from harness.report.rows import RouteRow
 from harness.route import Route
-from harness.scoring import PROFILES, RouteScore, score_route
-from harness.static_map import StaticMap
+from harness.run.dagger import HandoverSchedule, expert_steps
+from harness.run.episode import EpisodeConfig, EpisodeLog, route_info, run_episode
+from harness.sense.bev import BevRenderer, BevSpec
+from harness.sense.static_map import StaticMap
 from harness.suite import Suite, load_suite
 from harness.sumo.netmap import load_static_map
 from harness.sumo.routing import resolve_route
@@ -41,7 +41,7 @@ class RouteJob:
     keep_snapshots: bool = False
     collect_dir: str = ""  # when set: write the episode's snapshots (every collect_every ticks) there
     collect_every: int = 10  # [ticks] 10 = 0.5 s at 20 Hz
-    planner_process: bool = False  # run the policy in its own process (harness.planner.RemotePolicy)
+    planner_process: bool = False  # run the policy in its own process (harness.run.planner.remote.RemotePolicy)
     planner_timeout_s: float = 1.0  # [s] per plan() call, planner process only (SPEC §9)
     planner_stats_csv: str = ""  # when set (planner process): append this run's planner timing there
     handover: HandoverSchedule | None = None  # DAgger collection: the autopilot takes over at times
@@ -98,7 +98,7 @@ def _policy(job: RouteJob) -> Any:
     if job.mode and _accepts_mode(job.policy):
         kwargs.setdefault("mode", job.mode)
     if job.planner_process:
-        from harness.planner import RemotePolicy
+        from harness.run.planner.remote import RemotePolicy
 
         return RemotePolicy(job.policy, kwargs, timeout_s=job.planner_timeout_s)
     return make_policy(job.policy, kwargs)
@@ -106,7 +106,8 @@ def _policy(job: RouteJob) -> Any:
 
 def _close_policy(job: RouteJob, policy: Any) -> None:
     """Close the policy (a planner process: after appending its timing to planner_stats.csv)."""
-    from harness.planner import RemotePolicy, append_planner_stats
+    from harness.report.planner_stats import append_planner_stats
+    from harness.run.planner.remote import RemotePolicy
 
     try:
         if isinstance(policy, RemotePolicy) and job.planner_stats_csv:
@@ -164,7 +165,7 @@ def execute_job(job: RouteJob, world_factory: Any = None) -> JobResult:
 
 
 def _save_collected(job: RouteJob, suite: Suite, route: Route, log: EpisodeLog, row: RouteRow) -> None:
-    from harness.episode_io import save_episode
+    from harness.run.episode_io import save_episode
 
     meta = {"suite": suite.name, "suite_path": str(suite.path), "route_id": job.route_id, "seed": job.seed,
             "policy": job.policy, "step_length": suite.step_length, "sample_every_ticks": job.collect_every,

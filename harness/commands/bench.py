@@ -18,14 +18,31 @@ from pathlib import Path
 
 import numpy as np
 
-from harness.bev import BevRenderer, BevSpec
-from harness.control import Controller, bicycle_step
-from harness.criteria import Criteria
-from harness.observation import RouteTracker
+from harness.act.control import Controller, bicycle_step
+from harness.metrics.criteria import Criteria
 from harness.records import Snapshot
+from harness.sense.bev import BevRenderer, BevSpec
+from harness.sense.observation import RouteTracker
 from harness.suite import load_suite
 from harness.sumo.netmap import load_static_map
 from harness.sumo.routing import resolve_route
+
+NAME = "bench"
+HELP = 'benchmark the harness tick cost'
+
+
+def add_arguments(p: argparse.ArgumentParser) -> None:
+    """The ``bench`` subcommand's flags."""
+    p.add_argument("--routes", default="", help="suite (default: a generated grid)")
+    p.add_argument("--ticks", type=int, default=2000)
+    p.add_argument("--vehicles", type=int, default=100)
+    p.add_argument("--pedestrians", type=int, default=60)
+    p.add_argument("--out", type=Path, default=None, help="folder for components.csv, scaling.csv, closed_loop.csv")
+    p.add_argument("--calls", type=int, default=200, help="planner calls timed per mode")
+    p.add_argument("--ticks-only", action="store_true", help="only the harness tick components")
+    p.add_argument("--loop-routes", default="ci", help="suite of the closed-loop real-time-factor runs")
+    p.add_argument("--loop-route-id", default="ci_00")
+
 
 DEFAULT_SUITE = "town05_like"
 COMPONENTS = ("sim_step", "snapshot", "bev", "criteria", "control", "tick_total")
@@ -94,37 +111,11 @@ def bench_ticks(routes: str, ticks: int, vehicles: int, pedestrians: int, seed: 
     return times
 
 
-def bench_planner(calls: int) -> dict[str, np.ndarray]:
-    """FutureX forward latency [ms] at batch 1 on one thread: instant, thinking K = 2 and K = 4."""
-    import torch
-
-    from policies.futurex.model import FutureX, FutureXConfig
-
-    torch.set_num_threads(1)
-    out: dict[str, np.ndarray] = {}
-    g = torch.Generator().manual_seed(0)
-    for k in (2, 4):
-        model = FutureX(FutureXConfig(segments=k)).eval()
-        x = ((torch.rand(1, 14, 128, 128, generator=g) > 0.9).to(torch.uint8) * 255, torch.tensor([5.0]),
-             torch.tensor([[20.0, 1.0]]), torch.tensor([0]))
-        for mode in (("instant", "thinking") if k == 2 else ("thinking",)):
-            ts = np.zeros(calls)
-            with torch.inference_mode():
-                for _ in range(5):
-                    model(*x, mode=mode)
-                for i in range(calls):
-                    t0 = time.perf_counter()
-                    model(*x, mode=mode)
-                    ts[i] = (time.perf_counter() - t0) * 1e3
-            out[f"planner_{mode}_k{k}" if mode == "thinking" else "planner_instant"] = ts
-    return out
-
-
 def bench_ipc(calls: int) -> np.ndarray:
     """Planner-process round trip minus the child's compute [ms], with a full-size BEV."""
     from harness.api import Observation, RouteInfo
-    from harness.bev import CHANNELS
-    from harness.planner import RemotePolicy
+    from harness.run.planner.remote import RemotePolicy
+    from harness.sense.bev import CHANNELS
 
     obs = Observation(np.zeros((14, 128, 128), np.uint8), CHANNELS, 5.0, np.array([20.0, 0.0], np.float32), 0,
                       np.stack([np.arange(64.0), np.zeros(64)], 1).astype(np.float32), 0.0)
@@ -145,7 +136,7 @@ def bench_ipc(calls: int) -> np.ndarray:
 
 def bench_closed_loop(routes: str, route_id: str) -> list[dict[str, object]]:
     """Real-time factor (sim s per wall s, one worker) of each policy on one route, planner in its own process."""
-    from harness.jobs import RouteJob, execute_job
+    from harness.run.jobs import RouteJob, execute_job
     from harness.suite import resolve_suite_path
     from policies.futurex.policy import default_weights
 
@@ -177,7 +168,7 @@ def _stats_row(name: str, ms: np.ndarray) -> dict[str, object]:
     return {"component": name, "median_ms": round(float(np.median(ms)), 4), "p95_ms": round(float(np.percentile(ms, 95)), 4)}
 
 
-def bench_command(args: argparse.Namespace) -> int:
+def main(args: argparse.Namespace) -> int:
     import cv2
 
     cv2.setNumThreads(1)
@@ -189,7 +180,9 @@ def bench_command(args: argparse.Namespace) -> int:
           f"{len(times['tick_total'])} ticks")
     rows = [_stats_row(name, times[name]) for name in COMPONENTS]
     if not args.ticks_only:
-        rows += [_stats_row(k, v) for k, v in bench_planner(args.calls).items()]
+        from policies.futurex.latency import forward_latency_ms  # torch, only for this part
+
+        rows += [_stats_row(k, v) for k, v in forward_latency_ms(args.calls).items()]
         rows.append(_stats_row("planner_ipc_round_trip", bench_ipc(args.calls)))
     print(f"{'component':<24} {'median ms':>10} {'p95 ms':>8}")
     for r in rows:

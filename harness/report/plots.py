@@ -14,7 +14,9 @@ from typing import Any
 
 import numpy as np
 
-from harness.report import PER_KM_COLUMNS, STATUS_COMPLETED, RouteRow, read_route_rows, summarize
+from harness.metrics.statuses import STATUS_COMPLETED
+from harness.report.rows import RouteRow, read_route_rows
+from harness.report.summary import PER_KM_COLUMNS, summarize
 from harness.route import Route
 from harness.suite import Suite
 

@@ -8,11 +8,35 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from harness.dagger import HandoverSchedule
-from harness.jobs import JobResult, RouteJob
-from harness.runner import run_jobs
+from harness.commands.args import policy_arg, seeds_list
+from harness.run.dagger import HandoverSchedule
+from harness.run.jobs import JobResult, RouteJob
+from harness.run.runner import default_workers, run_jobs
 from harness.suite import BUNDLED_SUITES_DIR, load_suite, resolve_suite_path
 from harness.sumo.routing import resolve_route
+
+NAME = "collect"
+HELP = 'run the autopilot (or, with --learner, a policy with autopilot take-overs: DAgger) on training suites, store object-level episode logs'
+
+
+def add_arguments(p: argparse.ArgumentParser) -> None:
+    """The ``collect`` subcommand's flags."""
+    p.add_argument("--routes", default="", help="comma-separated suites (default: every bundled train_*.yaml)")
+    p.add_argument("--seeds", type=seeds_list, default=[0, 1, 2])
+    p.add_argument("--out", type=Path, default=Path("data/expert"))
+    p.add_argument("--workers", type=int, default=None)
+    p.add_argument("--every", type=int, default=10, help="[ticks] snapshot spacing stored (10 = 0.5 s)")
+    p.add_argument("--learner", default="", metavar="POLICY",
+                   help="DAgger collection: this policy drives between autopilot take-overs (e.g. futurex); "
+                        "only the autopilot's stretches give labels (default: the autopilot drives all)")
+    p.add_argument("--learner-mode", default="instant", choices=["instant", "thinking", "auto"])
+    p.add_argument("--learner-arg", action="append", type=policy_arg, default=[], metavar="KEY=VALUE",
+                   help="keyword argument for the learner's constructor (repeatable)")
+    p.add_argument("--learner-s", default="2,5", metavar="MIN,MAX",
+                   help="[s] learner window, uniform in MIN..MAX (default 2,5)")
+    p.add_argument("--expert-s", type=float, default=6.0, help="[s] autopilot window after each (default 6)")
+    p.add_argument("--quiet", action="store_true")
+
 
 DEFAULT_OUT = Path("data/expert")
 
@@ -72,9 +96,7 @@ def collect(suites: list[str], seeds: list[int], out: Path, workers: int, every:
     return sorted(out.glob("*/*.npz"))
 
 
-def collect_command(args: argparse.Namespace) -> int:
-    from harness.cli import _default_workers
-
+def main(args: argparse.Namespace) -> int:
     suites = [s for s in args.routes.split(",") if s] if args.routes else default_training_suites()
     learner = None
     if args.learner:
@@ -85,7 +107,7 @@ def collect_command(args: argparse.Namespace) -> int:
             print(f"error: --learner-s {args.learner_s!r} / --expert-s {args.expert_s!r}: {exc}", file=sys.stderr)
             return 2
         learner = Learner(args.learner, args.learner_mode, tuple(args.learner_arg), (lo, hi), args.expert_s)
-    paths = collect(suites, args.seeds, args.out, _default_workers() if args.workers is None else args.workers,
+    paths = collect(suites, args.seeds, args.out, default_workers() if args.workers is None else args.workers,
                     args.every, args.quiet, learner)
     size = sum(p.stat().st_size for p in paths)
     print(f"{len(paths)} episodes, {size / 1e6:.1f} MB under {args.out}")

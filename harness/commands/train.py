@@ -1,0 +1,28 @@
+"""`futurex-sumo train`: FutureX or the ltf baseline on collected episodes (``policies.futurex.train``)."""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+NAME = "train"
+HELP = 'train FutureX or the ltf baseline on collected episodes'
+
+
+def add_arguments(p: argparse.ArgumentParser) -> None:
+    """The ``train`` subcommand's flags."""
+    p.add_argument("--config", type=Path, default=None, help="train config YAML (policies/futurex/configs/*.yaml)")
+    p.add_argument("--kind", choices=["futurex", "ltf"], default=None)
+    p.add_argument("--name", default=None, help="checkpoint name (futurex_k2, ltf, ...)")
+    p.add_argument("--k", type=int, choices=[2, 4], default=None, help="CoT segments K")
+    p.add_argument("--epochs", type=int, default=None)
+    p.add_argument("--max-minutes", dest="max_minutes", type=float, default=None)
+    p.add_argument("--data-root", dest="data_root", default=None)
+    p.add_argument("--device", default=None, help="cpu (default) or cuda")
+    p.add_argument("--seed", type=int, default=None)
+
+
+def main(args: argparse.Namespace) -> int:
+    from policies.futurex.train import train_command  # torch: imported only for this command
+
+    return train_command(args)

@@ -1,0 +1,204 @@
+"""The rows of ``routes.csv`` and ``infractions.csv`` (SPEC §8): their dataclasses, columns, readers and writers.
+
+- ``routes.csv`` has exactly SPEC §8's 32 columns in order, **plus one trailing column
+  ``route_index``** (the route's position in its suite, needed for the leaderboard's
+  ``RouteScenario_<n>``). Readers map columns by header name; a file without
+  ``route_index`` reads as ``route_index = -1``.
+- ``infractions.csv`` has SPEC §8's 9 columns plus a trailing ``value`` (1 for counted
+  events, metres for ``outside_route_lanes``), so the file is self-contained.
+- Appends are durable and atomic per line (``harness.report.csv_files``).
+"""
+
+from __future__ import annotations
+
+import os
+import warnings
+from collections.abc import Iterable, Mapping, Sequence
+from dataclasses import astuple, dataclass, fields
+from typing import Any
+
+from harness.records import InfractionEvent
+
+try:  # POSIX advisory locks; without them appends are still atomic, headers may repeat
+    import fcntl
+except ImportError:  # pragma: no cover - non-POSIX
+    fcntl = None  # type: ignore[assignment]
+from harness.report.csv_files import PathLike, append_csv, encode_csv_line, read_csv_records
+
+# ---------------------------------------------------------------- rows
+
+
+@dataclass(frozen=True)
+class RouteRow:
+    """One route x seed x policy x mode run: one line of routes.csv (SPEC §8 order)."""
+
+    suite: str
+    route_id: str
+    seed: int
+    policy: str
+    mode: str  # instant | thinking | auto
+    scoring: str  # longest6 | leaderboard-1.0
+    status: str  # "Completed" | "Failed - <reason>" (leaderboard strings, STATUS_*)
+    termination: str  # completed | route_deviation | blocked | timeout | error
+    DS: float  # [0-100] driving score
+    RC: float  # [0-100] route completion
+    IS: float  # [0-1] infraction score (penalty)
+    route_length_m: float  # [m]
+    km_driven: float  # [km] route_length_km * RC / 100
+    collisions_pedestrian: int  # count
+    collisions_vehicle: int  # count
+    collisions_layout: int  # count
+    red_light: int  # count
+    stop_infraction: int  # count
+    outside_route_lanes_m: float  # [m] driven outside the route lanes
+    route_dev: int  # count (0/1)
+    route_timeout: int  # count (0/1)
+    vehicle_blocked: int  # count (0/1)
+    think_ratio: float  # [0-1] fraction of plans in thinking mode; NaN if not applicable
+    planner_ms_mean: float  # [ms] NaN if no planner (autopilot)
+    planner_ms_p95: float  # [ms] NaN if no planner
+    ticks: int  # simulation steps
+    sim_time_s: float  # [s]
+    wall_time_s: float  # [s]
+    realtime_factor: float  # [-] sim_time_s / wall_time_s
+    harness_version: str
+    sumo_version: str
+    config_hash: str
+    route_index: int  # position of the route in its suite; NOT a SPEC column (trailing extra)
+
+    def __post_init__(self) -> None:
+        _coerce_fields(self)
+
+
+@dataclass(frozen=True)
+class InfractionRow:
+    """One counted infraction: one line of infractions.csv."""
+
+    route_id: str
+    seed: int
+    kind: str  # one of LEADERBOARD_INFRACTION_KEYS (criteria.INFRACTION_KINDS)
+    t: float  # [s]
+    x: float  # [m] world
+    y: float  # [m] world
+    actor_id: str  # other actor's id; the tls id for red_light, the stop's id for stop_infraction
+    actor_type: str
+    penalty: float  # [-] multiplicative IS factor applied for this event (1.0 = none)
+    value: float = 1.0  # count (1) or metres (outside_route_lanes); NOT a SPEC column
+
+    def __post_init__(self) -> None:
+        _coerce_fields(self)
+
+    @staticmethod
+    def from_event(route_id: str, seed: int, event: InfractionEvent, penalty: float) -> InfractionRow:
+        return InfractionRow(
+            route_id=route_id,
+            seed=seed,
+            kind=event.kind,
+            t=event.t,
+            x=event.x,
+            y=event.y,
+            actor_id=event.actor_id,
+            actor_type=event.actor_type,
+            penalty=penalty,
+            value=event.value,
+        )
+
+
+RunKey = tuple[str, int, str, str]  # (route_id, seed, policy, mode)
+
+ROUTE_COLUMNS: tuple[str, ...] = tuple(f.name for f in fields(RouteRow))[:-1]  # the 32 SPEC columns
+ROUTE_CSV_HEADER: tuple[str, ...] = ROUTE_COLUMNS + ("route_index",)
+INFRACTION_COLUMNS: tuple[str, ...] = tuple(f.name for f in fields(InfractionRow))[:-1]  # the 9 SPEC columns
+INFRACTION_CSV_HEADER: tuple[str, ...] = INFRACTION_COLUMNS + ("value",)
+
+_CONVERTERS: dict[str, Any] = {"str": str, "int": int, "float": float}
+
+
+def _coerce_fields(obj: Any) -> None:
+    """Coerce numpy scalars etc. to the annotated plain type (``str``, ``int``, ``float``)."""
+    for f in fields(obj):
+        value = getattr(obj, f.name)
+        kind = str(f.type)
+        if kind == "str":
+            if not isinstance(value, str):
+                raise TypeError(f"{type(obj).__name__}.{f.name} must be str, got {value!r}")
+        elif kind == "int":
+            if isinstance(value, float) and not value.is_integer():
+                raise TypeError(f"{type(obj).__name__}.{f.name} must be an integer, got {value!r}")
+            object.__setattr__(obj, f.name, int(value))
+        else:
+            object.__setattr__(obj, f.name, float(value))
+
+
+def run_key(row: RouteRow) -> RunKey:
+    """The identity of a route run for ``--resume``: (route_id, seed, policy, mode)."""
+    return (row.route_id, row.seed, row.policy, row.mode)
+
+
+def done_run_keys(path: PathLike) -> set[RunKey]:
+    """Run keys already in a routes.csv (empty if the file does not exist)."""
+    return {run_key(r) for r in read_route_rows(path)}
+
+
+def _parse(cls: Any, record: Mapping[str, str], defaults: Mapping[str, object]) -> Any:
+    kwargs: dict[str, object] = {}
+    for f in fields(cls):
+        if f.name in record:
+            kwargs[f.name] = _CONVERTERS[str(f.type)](record[f.name])
+        elif f.name in defaults:
+            kwargs[f.name] = defaults[f.name]
+    return cls(**kwargs)
+
+
+def _parse_all(cls: Any, path: PathLike, records: list[dict[str, str]], defaults: Mapping[str, object]) -> list[Any]:
+    out = []
+    for rec in records:
+        try:
+            out.append(_parse(cls, rec, defaults))
+        except (TypeError, ValueError) as exc:
+            warnings.warn(f"{os.fspath(path)}: malformed row skipped ({exc})", stacklevel=3)
+    return out
+
+
+# ---------------------------------------------------------------- routes.csv / infractions.csv
+
+
+def append_route_row(path: PathLike, row: RouteRow) -> None:
+    """Append one row to routes.csv atomically and durably (header if the file is new)."""
+    append_csv(path, ROUTE_CSV_HEADER, encode_csv_line(astuple(row)))
+
+
+def read_route_rows(path: PathLike) -> list[RouteRow]:
+    """All complete rows of a routes.csv ([] if missing); a truncated last line is skipped."""
+    records = read_csv_records(path, ROUTE_COLUMNS)
+    rows: list[RouteRow] = _parse_all(RouteRow, path, records, {"route_index": -1})
+    return rows
+
+
+def append_infractions(path: PathLike, rows: Sequence[InfractionRow]) -> None:
+    """Append infraction rows to infractions.csv in one atomic write (no-op if empty)."""
+    if not rows:
+        return
+    append_csv(path, INFRACTION_CSV_HEADER, b"".join(encode_csv_line(astuple(r)) for r in rows))
+
+
+def read_infractions(path: PathLike) -> list[InfractionRow]:
+    """All complete rows of an infractions.csv ([] if missing)."""
+    records = read_csv_records(path, INFRACTION_COLUMNS)
+    rows: list[InfractionRow] = _parse_all(InfractionRow, path, records, {"value": 1.0})
+    return rows
+
+
+def group_infractions(rows: Iterable[InfractionRow]) -> dict[tuple[str, int], list[InfractionRow]]:
+    """Infractions keyed by (route_id, seed), each list in time order."""
+    out: dict[tuple[str, int], list[InfractionRow]] = {}
+    for r in rows:
+        out.setdefault((r.route_id, r.seed), []).append(r)
+    for v in out.values():
+        v.sort(key=lambda r: r.t)
+    return out
+
+
+def km_driven(row: RouteRow) -> float:
+    """[km] route_length_km * RC / 100 (result_parser's definition)."""
+    return row.route_length_m / 1000.0 * row.RC / 100.0
