@@ -24,7 +24,7 @@ from harness.suite import ScenarioSpec
 from harness.sumo.frames import centre_from_front, front_from_centre, sumo_angle_from_yaw, yaw_from_sumo_angle
 from harness.sumo.guard import autopilot_hazard
 from harness.sumo.scenarios import ScenarioDirector
-from harness.sumo.traffic import BackgroundTraffic
+from harness.sumo.traffic import STREAM_SCENARIOS, BackgroundTraffic, actor_stream
 
 EGO_ID = "ego"
 EGO_TYPE = "ego_type"  # defined in EGO_TYPE_FILE (never teleported), sized in World._define_types
@@ -45,6 +45,15 @@ SUMO_LANE_CHANGE_MODE_OFF = 0
 SUMO_SPEED_MODE_DEFAULT = 31  # SUMO's own: all safe-speed and right-of-way checks on
 SUMO_LANE_CHANGE_MODE_DEFAULT = 1621  # SUMO's own lane-change mode
 SUMO_EGO_SPEED_FACTOR = 2.0  # lets the moved ego exceed the lane limit without SUMO clamping its speed
+# SUMO draws each vehicle's driving randomness (Krauss dawdling) from the RNG of the lane it drives on, one of
+# --thread-rngs generators shared round-robin by the lanes (default 64). With at least one generator per lane,
+# an ego that changes what happens on its lanes no longer shifts the draws of cars on lanes it never reached
+# (common random numbers, benchmarks/common_random_numbers.py). The bundled towns have 152-779 lanes.
+SUMO_THREAD_RNGS = 1024
+# The striping model's random pedestrian slow-downs come from one generator shared by every pedestrian, so one
+# pedestrian that meets the ego shifts every other's; without them a pedestrian still walks at its own speed
+# factor, drawn from its slot's stream (traffic.py). SUMO's default is 0.2.
+SUMO_PED_DAWDLING = 0.0
 SUMO_COLLISION_SLACK_M = 1.0  # [m] a SUMO-reported ego collision needs the two boxes' circles this close
 
 
@@ -84,7 +93,8 @@ class World:
             "--collision.action", "warn", "--collision.check-junctions", "--collision.mingap-factor", "0",
             "--no-step-log", "true", "--no-warnings", "true", "--duration-log.disable", "true",
             "--time-to-teleport", "120", "--ignore-route-errors", "true",
-            "--pedestrian.model", "striping",
+            "--pedestrian.model", "striping", "--pedestrian.striping.dawdling", str(SUMO_PED_DAWDLING),
+            "--thread-rngs", str(SUMO_THREAD_RNGS),
             "--additional-files", str(EGO_TYPE_FILE),
         ]
         self.sim.start(args)
@@ -98,8 +108,7 @@ class World:
         drive, walk = self._edge_classes()
         self.walk_edges = walk
         self._drive_set = set(drive)
-        rng = np.random.default_rng(cfg.seed)
-        self.traffic = BackgroundTraffic(self.sim, rng, drive, walk, cfg.vehicles, cfg.pedestrians)
+        self.traffic = BackgroundTraffic(self.sim, cfg.seed, drive, walk, cfg.vehicles, cfg.pedestrians)
         self.traffic.populate()
         self.static_ids: set[str] = set()  # parked/static scenario vehicles -> obstacles
         self.scenario_vehicles: set[str] = set()
@@ -123,6 +132,8 @@ class World:
         vt.copy("DEFAULT_VEHTYPE", "bg_car")
         vt.setLength("bg_car", 4.5)
         vt.setWidth("bg_car", 1.9)
+        vt.setSpeedDeviation("bg_car", 0.0)  # speed factors come from the actors' own streams (traffic.py)
+        vt.setSpeedDeviation("DEFAULT_PEDTYPE", 0.0)  # likewise for background pedestrians
         # EGO_TYPE itself comes from EGO_TYPE_FILE: libsumo cannot set a type's timeToTeleport
         vt.setLength(EGO_TYPE, 4.9)
         vt.setWidth(EGO_TYPE, 2.1)
@@ -181,7 +192,8 @@ class World:
         if not controlled:
             self._ego = self._read_ego()
         if self._scenario_specs:
-            self.director = ScenarioDirector(self, route, self._scenario_specs, np.random.default_rng(self.cfg.seed + 1))
+            self.director = ScenarioDirector(self, route, self._scenario_specs,
+                                             actor_stream(self.cfg.seed, STREAM_SCENARIOS, 0))
         return self._ego
 
     def handover(self, controlled: bool, route_index: int) -> bool:
@@ -411,6 +423,26 @@ class World:
             xy[i] = centre_from_front(fx, fy, yaw[i], length[i])
             speed[i] = r[c.VAR_SPEED]
         return Boxes(tuple(k for k, _ in items), xy, yaw, length, width, speed)
+
+    def background_positions(self) -> dict[str, tuple[float, float]]:
+        """Every background vehicle's and pedestrian's SUMO position [m] (front bumper for vehicles), by id.
+
+        Diagnostics for common random numbers (benchmarks/common_random_numbers.py): one libsumo call per
+        actor, so not for every tick."""
+        out: dict[str, tuple[float, float]] = {}
+        for vid in sorted(self.traffic.vehicles):
+            try:
+                x, y = self.sim.vehicle.getPosition(vid)
+            except self.sim.TraCIException:
+                continue
+            out[vid] = (float(x), float(y))
+        for pid in sorted(self.traffic.persons):
+            try:
+                x, y = self.sim.person.getPosition(pid)
+            except self.sim.TraCIException:
+                continue
+            out[pid] = (float(x), float(y))
+        return out
 
     # ------------------------------------------------------------------ misc
     def sumo_version(self) -> str:
