@@ -12,6 +12,8 @@ from pathlib import Path
 from typing import Any
 
 from harness.commands.args import policy_arg, seeds_list
+from harness.metrics.stats import Design
+from harness.report.intervals import DEFAULT_DESIGN, DESIGNS, check_design, summary_text
 from harness.report.leaderboard import write_routes_xml, write_simulation_results
 from harness.report.rows import RouteRow, group_infractions, read_infractions, read_route_rows
 from harness.report.summary import write_summary
@@ -46,7 +48,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--workers", type=int, default=None, help="worker processes (default: cores; 0 = in-process)")
     p.add_argument("--out", type=Path, default=None, help="output dir (default results/<suite>-<policy>-<mode>-<time>)")
     p.add_argument("--resume", action="store_true", help="skip route runs already in OUT/routes.csv")
-    p.add_argument("--scoring", default="longest6", choices=["longest6", "leaderboard-1.0"])
+    p.add_argument("--scoring", default="longest6", choices=["longest6", "leaderboard-1.0", "leaderboard-2.0", "leaderboard-2.1"])
     p.add_argument("--video", action="store_true", help="write a BEV GIF per route")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     p.add_argument("--backend", default="local", choices=["local", "ray"],
@@ -57,6 +59,9 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                    help="[s] per plan() call; a slower planner fails its route (default 1.0)")
     p.add_argument("--in-process-planner", action="store_true",
                    help="run the policy inside the route's process (no planner process, no timeout, no isolation)")
+    p.add_argument("--intervals", choices=DESIGNS, default=DEFAULT_DESIGN,
+                   help="95 %% intervals of summary.csv/png: routes-fixed (default: seeds resampled within each "
+                        "route) or routes-sampled (routes resampled too)")
 
 
 @dataclass(frozen=True)
@@ -77,6 +82,7 @@ class RunRequest:
     ray_address: str | None = None  # Ray cluster to join; None = a local Ray instance
     planner_timeout_s: float = 1.0  # [s] per plan() call (SPEC §9), planner process only
     in_process_planner: bool = False  # run the policy inside the route's process (no timeout, no isolation)
+    intervals: Design = DEFAULT_DESIGN  # how summary.csv/png's intervals resample (harness.report.intervals)
 
 
 SINGLE_MODE_POLICIES = {"ltf": "instant"}  # built-ins with one mode only
@@ -143,7 +149,7 @@ def run_suite(req: RunRequest) -> Path:
     if bar is not None:
         bar.close()
     rows = read_route_rows(out / "routes.csv")
-    write_summary(out / "summary.csv", rows)
+    write_summary(out / "summary.csv", rows, req.intervals)
     infractions = group_infractions(read_infractions(out / "infractions.csv")) if (out / "infractions.csv").is_file() else {}
     write_simulation_results(out / "simulation_results.json", rows, infractions, suite.name, len(jobs))
     from harness.report.plots import route_map_path, summary_png
@@ -151,7 +157,7 @@ def run_suite(req: RunRequest) -> Path:
     for row in rows:  # a resumed run: maps its killed predecessor had no time to draw
         if row.route_id in routes and not route_map_path(out, row.route_id, row.seed).exists():
             _route_map(out, suite, routes[row.route_id], row.seed, row, infractions.get((row.route_id, row.seed), []))
-    summary_png(out, rows)
+    summary_png(out, rows, req.intervals)
     return out
 
 
@@ -181,7 +187,7 @@ def main(args: argparse.Namespace) -> int:
         out=args.out, resume=args.resume, scoring=args.scoring, video=args.video,
         policy_kwargs=tuple(args.policy_arg), quiet=args.quiet,
         backend=args.backend, ray_address=args.ray_address, planner_timeout_s=args.planner_timeout,
-        in_process_planner=args.in_process_planner,
+        in_process_planner=args.in_process_planner, intervals=check_design(args.intervals),
     )
     from policies import PolicyLoadError
 
@@ -190,11 +196,11 @@ def main(args: argparse.Namespace) -> int:
     except (PolicyLoadError, BackendError) as exc:
         print(f"futurex-sumo: error: {exc}", file=sys.stderr)
         return 2
-    _print_summary(out)
+    _print_summary(out, req.intervals)
     return 0
 
 
-def _print_summary(out: Path) -> None:
+def _print_summary(out: Path, design: Design = DEFAULT_DESIGN) -> None:
     rows = read_route_rows(out / "routes.csv")
     print(f"{'route':<22} {'seed':>4} {'status':<28} {'DS':>6} {'RC':>6} {'IS':>5}")
     for r in rows:
@@ -202,4 +208,5 @@ def _print_summary(out: Path) -> None:
     if rows:
         mean = sum(r.DS for r in rows) / len(rows)
         print(f"mean DS {mean:.1f} over {len(rows)} route runs" + ("" if math.isfinite(mean) else ""))
+        print(summary_text(rows, design))
     print(f"reports: {out}/routes.csv summary.csv summary.png infractions.csv simulation_results.json routes/")

@@ -32,13 +32,18 @@ row by row (same route, same seed) to ``bootstrap_mean`` (interval of the mean
 difference), ``sign_flip_pvalue`` (permutation test), ``verdict`` and
 ``min_detectable_difference``; ``correlation`` reports how much the pairing helped.
 Infraction rates use ``poisson_rate`` (exact, treats all exposure as one Poisson process)
-or, to respect the design, ``bootstrap_ratio`` (ratio of sums).
+or, to respect the design, ``bootstrap_ratio`` (ratio of sums); proportions (success rate)
+``binomial_proportion``. A paired difference of ratios (B's per-km rate minus A's on the same
+pairs) gets ``paired_ratio_difference`` and ``paired_ratio_pvalue`` (pairs swap A and B);
+two runs that cannot be paired get ``unpaired_ratio_difference`` and
+``stratified_permutation_pvalue`` (labels permuted within each route); a one-sided exact
+comparison of two pooled Poisson rates is ``poisson_rate_comparison_pvalue``.
 """
 
 from __future__ import annotations
 
 import math
-from collections.abc import Hashable, Iterable, Sequence
+from collections.abc import Hashable, Iterable, Iterator, Sequence
 from dataclasses import dataclass
 from typing import Literal, get_args
 
@@ -48,6 +53,7 @@ from scipy import stats as sps
 
 Design = Literal["routes-fixed", "routes-sampled"]
 Verdict = Literal["better", "worse", "no detectable difference"]
+Alternative = Literal["two-sided", "less", "greater"]  # of B - A: "less" = B lower than A
 
 FloatArray = npt.NDArray[np.float64]
 IntArray = npt.NDArray[np.int64]
@@ -347,6 +353,155 @@ def bootstrap_ratio(
     return Interval(scale * ratio, low, high, level, method, _held_fixed_note(layout.sizes, design))
 
 
+def _ratio_inputs(numer: npt.ArrayLike, denom: npt.ArrayLike, side: str) -> tuple[FloatArray, FloatArray]:
+    num, den = _as_finite(numer, f"numer_{side}"), _as_finite(denom, f"denom_{side}")
+    if num.size != den.size:
+        raise ValueError(f"numer_{side} has {num.size} entries, denom_{side} {den.size}")
+    return num, den
+
+
+def paired_ratio_difference(
+    numer_a: npt.ArrayLike,
+    denom_a: npt.ArrayLike,
+    numer_b: npt.ArrayLike,
+    denom_b: npt.ArrayLike,
+    groups: Iterable[Hashable],
+    *,
+    design: Design = "routes-fixed",
+    level: float = 0.95,
+    n_boot: int = 4000,
+    seed: int = 0,
+    scale: float = 1.0,
+    expand: bool = True,
+) -> Interval:
+    """Paired bootstrap interval of ``scale * (ratio_B - ratio_A)``, ratio = sum(numer) / sum(denom).
+
+    numer_*, denom_*: float [n], one entry per pair (same route and seed; e.g. infraction
+    counts and km driven, scale 1 for a per-km rate); groups: hashable [n], the route of each
+    pair. Pairs are resampled whole under ``design``, so A's and B's rows stay together. With
+    every denom 1 this is ``bootstrap_mean(numer_b - numer_a)``. Residuals for the expanded
+    tail: (numer_b - r_B denom_b) / sum(denom_b) - (numer_a - r_A denom_a) / sum(denom_a).
+    NaN estimate when either denominator sum is 0; NaN bounds (with ``note``) when the design
+    leaves the interval undefined or a replicate has an empty denominator.
+    """
+    _check_boot(design, level, n_boot)
+    na, da = _ratio_inputs(numer_a, denom_a, "a")
+    nb, db = _ratio_inputs(numer_b, denom_b, "b")
+    if na.size != nb.size:
+        raise ValueError(f"A has {na.size} pairs, B {nb.size}")
+    method = _method(design, n_boot, seed, expand) + " (paired difference of ratios of sums)"
+    if na.size == 0 or float(np.sum(da)) == 0.0 or float(np.sum(db)) == 0.0:
+        return Interval(math.nan, math.nan, math.nan, level, method, "a denominator sums to 0: ratio undefined")
+    codes = _group_codes(groups, na.size)
+    layout = _layout(codes)
+    r_a, r_b = float(np.sum(na) / np.sum(da)), float(np.sum(nb) / np.sum(db))
+    estimate = scale * (r_b - r_a)
+    reason = _undefined_reason(layout.sizes, design)
+    if reason:
+        return Interval(estimate, math.nan, math.nan, level, method, reason)
+    sums, _ = _replicate_sums(np.stack([na, da, nb, db]), layout, design, n_boot, seed)  # [4, n_boot]
+    zero = int(np.sum((sums[1] == 0.0) | (sums[3] == 0.0)))
+    if zero:
+        return Interval(estimate, math.nan, math.nan, level, method, f"{zero} replicates have a zero denominator sum")
+    residuals = (nb - r_b * db) / float(np.sum(db)) - (na - r_a * da) / float(np.sum(da))  # [n]
+    tail = _tail(residuals, codes, design, level, expand)
+    low, high = _percentile_bounds(scale * (sums[2] / sums[3] - sums[0] / sums[1]), tail)
+    return Interval(estimate, low, high, level, method, _held_fixed_note(layout.sizes, design))
+
+
+def _two_sample_tail(
+    residuals: FloatArray, codes: IntArray, sides: tuple[int, int], design: Design, level: float, expand: bool
+) -> float:
+    """Expanded tail for a difference of two independent samples.
+
+    routes-fixed: each side's routes are separate strata (codes already distinct), so the
+    stratified correction applies as is; routes-sampled: c = the larger of G/(G-1) over the
+    two sides, df = G_A + G_B - 2. sides: (G_A, G_B), routes per side.
+    """
+    if not expand:
+        return (1.0 - level) / 2.0
+    if design == "routes-fixed":
+        return _expanded_tail(residuals, codes, design, level)
+    g_a, g_b = sides
+    tail = (1.0 - level) / 2.0
+    c = max(g_a / (g_a - 1), g_b / (g_b - 1))
+    return float(sps.norm.cdf(-math.sqrt(c) * sps.t.ppf(1.0 - tail, g_a + g_b - 2)))
+
+
+def unpaired_ratio_difference(
+    numer_a: npt.ArrayLike,
+    denom_a: npt.ArrayLike,
+    groups_a: Iterable[Hashable],
+    numer_b: npt.ArrayLike,
+    denom_b: npt.ArrayLike,
+    groups_b: Iterable[Hashable],
+    *,
+    design: Design = "routes-fixed",
+    level: float = 0.95,
+    n_boot: int = 4000,
+    seed: int = 0,
+    scale: float = 1.0,
+    expand: bool = True,
+) -> Interval:
+    """Bootstrap interval of ``scale * (ratio_B - ratio_A)`` for two runs that cannot be paired.
+
+    numer_*, denom_*: float [n_A] / [n_B] per row of each run (denom 1 for a plain mean such
+    as DS); groups_*: the route of each row. A and B are resampled independently under
+    ``design`` (replicate streams spawned from ``seed``), and the replicate differences give
+    the percentile interval, expanded as ``_two_sample_tail``. Undefined (NaN bounds) when
+    either side alone leaves the design undefined.
+    """
+    _check_boot(design, level, n_boot)
+    na, da = _ratio_inputs(numer_a, denom_a, "a")
+    nb, db = _ratio_inputs(numer_b, denom_b, "b")
+    method = _method(design, n_boot, seed, expand) + " (unpaired difference of ratios of sums)"
+    if na.size == 0 or nb.size == 0 or float(np.sum(da)) == 0.0 or float(np.sum(db)) == 0.0:
+        return Interval(math.nan, math.nan, math.nan, level, method, "a denominator sums to 0: ratio undefined")
+    codes_a, codes_b = _group_codes(groups_a, na.size), _group_codes(groups_b, nb.size)
+    layout_a, layout_b = _layout(codes_a), _layout(codes_b)
+    r_a, r_b = float(np.sum(na) / np.sum(da)), float(np.sum(nb) / np.sum(db))
+    estimate = scale * (r_b - r_a)
+    for side, layout in (("A", layout_a), ("B", layout_b)):
+        reason = _undefined_reason(layout.sizes, design)
+        if reason:
+            return Interval(estimate, math.nan, math.nan, level, method, f"{side}: {reason}")
+    seed_a, seed_b = (int(x) for x in np.random.SeedSequence(seed).generate_state(2))
+    sums_a, _ = _replicate_sums(np.stack([na, da]), layout_a, design, n_boot, seed_a)  # [2, n_boot]
+    sums_b, _ = _replicate_sums(np.stack([nb, db]), layout_b, design, n_boot, seed_b)  # [2, n_boot]
+    zero = int(np.sum((sums_a[1] == 0.0) | (sums_b[1] == 0.0)))
+    if zero:
+        return Interval(estimate, math.nan, math.nan, level, method, f"{zero} replicates have a zero denominator sum")
+    residuals = np.concatenate([-(na - r_a * da) / float(np.sum(da)), (nb - r_b * db) / float(np.sum(db))])
+    codes = np.concatenate([codes_a, codes_b + int(codes_a.max()) + 1])  # [n_A + n_B] A's and B's routes apart
+    tail = _two_sample_tail(residuals, codes, (layout_a.sizes.size, layout_b.sizes.size), design, level, expand)
+    low, high = _percentile_bounds(scale * (sums_b[0] / sums_b[1] - sums_a[0] / sums_a[1]), tail)
+    notes = [f"{side}: {n}" for side, lay in (("A", layout_a), ("B", layout_b)) if (n := _held_fixed_note(lay.sizes, design))]
+    return Interval(estimate, low, high, level, method, "; ".join(notes))
+
+
+# ---------------------------------------------------------------- exact binomial proportion
+
+
+def binomial_proportion(successes: int, trials: int, *, level: float = 0.95) -> Interval:
+    """Exact (Clopper-Pearson) interval on the proportion ``successes / trials``.
+
+    Rows pooled as independent Bernoulli trials. With routes fixed and each route its own
+    success probability, the pooled count's variance is at most the binomial one, so the
+    interval is conservative under routes-fixed; it ignores between-route variation (use
+    ``bootstrap_mean`` of 0/1 values with ``routes-sampled`` for that). No trials gives NaN.
+    """
+    _check_level(level)
+    if trials < 0 or not 0 <= successes <= trials or int(successes) != successes or int(trials) != trials:
+        raise ValueError(f"need integers 0 <= successes <= trials, got {successes} of {trials}")
+    method = "exact binomial (Clopper-Pearson)"
+    if trials == 0:
+        return Interval(math.nan, math.nan, math.nan, level, method, "no trials: proportion undefined")
+    k, n, tail = int(successes), int(trials), (1.0 - level) / 2.0
+    low = 0.0 if k == 0 else float(sps.beta.ppf(tail, k, n - k + 1))
+    high = 1.0 if k == n else float(sps.beta.ppf(1.0 - tail, k + 1, n - k))
+    return Interval(k / n, low, high, level, method)
+
+
 # ---------------------------------------------------------------- exact Poisson rate
 
 
@@ -380,43 +535,183 @@ def _all_sign_patterns(n: int) -> FloatArray:
     return (2 * bits - 1).astype(np.float64)
 
 
-def _count_extreme(signs: FloatArray, diffs: FloatArray, observed: float, tol: float) -> int:
-    """How many sign patterns [m, n] give |sum(signs * diffs)| >= observed (within tol)."""
-    return int(np.sum(np.abs(signs @ diffs) >= observed - tol))
+def _check_alternative(alternative: str) -> None:
+    if alternative not in get_args(Alternative):
+        raise ValueError(f"alternative must be one of {get_args(Alternative)}, got {alternative!r}")
 
 
-def _monte_carlo_hits(diffs: FloatArray, observed: float, tol: float, n_perm: int, seed: int) -> int:
+def _count_extreme(stats: FloatArray, observed: float, tol: float, alternative: Alternative) -> int:
+    """How many permutation statistics [m] are as extreme as ``observed`` (within tol).
+
+    two-sided: |stat| >= |observed|; less: stat <= observed; greater: stat >= observed.
+    A NaN statistic (a permutation with an empty denominator) counts as extreme: conservative.
+    """
+    if alternative == "two-sided":
+        hit = np.abs(stats) >= abs(observed) - tol
+    elif alternative == "less":
+        hit = stats <= observed + tol
+    else:
+        hit = stats >= observed - tol
+    return int(np.sum(hit | np.isnan(stats)))
+
+
+def _sign_flip_chunks(n: int, n_perm: int, seed: int) -> Iterator[FloatArray]:
+    """Sign patterns [m, n] in chunks: all 2^n of them for n <= 16, else n_perm random ones."""
+    if n <= _EXACT_SIGN_FLIP_MAX_N:
+        yield _all_sign_patterns(n)
+        return
     rng = np.random.Generator(np.random.PCG64(seed))
-    chunk = max(1, _CHUNK_CELLS // diffs.size)
-    hits = 0
+    chunk = max(1, _CHUNK_CELLS // n)
     for start in range(0, n_perm, chunk):
-        m = min(chunk, n_perm - start)
-        signs = rng.choice(np.array([-1.0, 1.0]), size=(m, diffs.size))  # [m, n]
-        hits += _count_extreme(signs, diffs, observed, tol)
-    return hits
+        yield rng.choice(np.array([-1.0, 1.0]), size=(min(chunk, n_perm - start), n))
 
 
-def sign_flip_pvalue(diffs: npt.ArrayLike, *, n_perm: int = 10000, seed: int = 0) -> float:
-    """Two-sided paired permutation p-value for mean(diffs) == 0.
+def _permutation_p(hits: int, n: int, n_perm: int) -> float:
+    """Exact share for n <= 16 (all 2^n patterns), else the (1 + hits) / (1 + n_perm) Monte Carlo convention."""
+    return hits / 2.0**n if n <= _EXACT_SIGN_FLIP_MAX_N else (1 + hits) / (1 + n_perm)
+
+
+def sign_flip_pvalue(
+    diffs: npt.ArrayLike, *, n_perm: int = 10000, seed: int = 0, alternative: Alternative = "two-sided"
+) -> float:
+    """Paired permutation p-value for mean(diffs) == 0.
 
     diffs: float [n], B - A per pair (same route and seed). Under the null, A and B are
     exchangeable within each pair, so each difference's sign is a fair coin. Statistic
-    |sum(diffs)|. n <= 16: exact over all 2^n sign patterns; otherwise Monte Carlo,
+    sum(diffs): two-sided |sum|, ``"less"`` (B lower) small sums, ``"greater"`` large ones.
+    n <= 16: exact over all 2^n sign patterns; otherwise Monte Carlo,
     (1 + hits) / (1 + n_perm). All-zero diffs give 1.0, no diffs NaN. For a routes-sampled
     question pass one mean difference per route.
     """
+    _check_alternative(alternative)
     d = _as_finite(diffs, "diffs")
     if d.size == 0:
         return math.nan
     if not np.any(d):
         return 1.0
-    observed = abs(float(np.sum(d)))
+    if d.size > _EXACT_SIGN_FLIP_MAX_N and n_perm < 1:
+        raise ValueError(f"n_perm must be >= 1, got {n_perm}")
+    observed = float(np.sum(d))
     tol = _TIE_RTOL * float(np.sum(np.abs(d)))  # so float noise does not break ties with the observed pattern
-    if d.size <= _EXACT_SIGN_FLIP_MAX_N:
-        return _count_extreme(_all_sign_patterns(d.size), d, observed, tol) / 2.0**d.size
+    hits = sum(_count_extreme(signs @ d, observed, tol, alternative) for signs in _sign_flip_chunks(d.size, n_perm, seed))
+    return _permutation_p(hits, d.size, n_perm)
+
+
+def paired_ratio_pvalue(
+    numer_a: npt.ArrayLike,
+    denom_a: npt.ArrayLike,
+    numer_b: npt.ArrayLike,
+    denom_b: npt.ArrayLike,
+    *,
+    n_perm: int = 10000,
+    seed: int = 0,
+    alternative: Alternative = "two-sided",
+) -> float:
+    """Paired permutation p-value for ratio_B == ratio_A, ratio = sum(numer) / sum(denom).
+
+    numer_*, denom_*: float [n], one entry per pair (same route and seed), e.g. infraction
+    counts and km driven. Under the null A's and B's runs of a pair are exchangeable, so
+    each pair swaps its (numer, denom) between A and B with probability 1/2; the statistic
+    is ratio_B - ratio_A (``alternative`` as in ``sign_flip_pvalue``). Exact for n <= 16,
+    else Monte Carlo. With every denom 1 this is ``sign_flip_pvalue(numer_b - numer_a)``.
+    NaN when either observed denominator sum is 0; 1.0 when every numerator is 0.
+    """
+    _check_alternative(alternative)
+    na, da = _as_finite(numer_a, "numer_a"), _as_finite(denom_a, "denom_a")
+    nb, db = _as_finite(numer_b, "numer_b"), _as_finite(denom_b, "denom_b")
+    if not na.size == da.size == nb.size == db.size:
+        raise ValueError(f"numer_a, denom_a, numer_b, denom_b have {na.size}, {da.size}, {nb.size}, {db.size} entries")
+    sums = np.array([na.sum(), da.sum(), nb.sum(), db.sum()])  # [4] NA, DA, NB, DB
+    if na.size == 0 or sums[1] == 0.0 or sums[3] == 0.0:
+        return math.nan
+    if not (np.any(na) or np.any(nb)):
+        return 1.0
+    if na.size > _EXACT_SIGN_FLIP_MAX_N and n_perm < 1:
+        raise ValueError(f"n_perm must be >= 1, got {n_perm}")
+    observed = float(sums[2] / sums[3] - sums[0] / sums[1])
+    tol = _TIE_RTOL * float(np.sum(np.abs(nb)) / sums[3] + np.sum(np.abs(na)) / sums[1])
+    dn, dd = na - nb, da - db  # [n] what a swap moves from A to B
+    hits = 0
+    with np.errstate(divide="ignore", invalid="ignore"):
+        for signs in _sign_flip_chunks(na.size, n_perm, seed):
+            swap = (1.0 - signs) / 2.0  # [m, n] 1 where the pair swaps
+            moved_n, moved_d = swap @ dn, swap @ dd  # [m]
+            stats = (sums[2] + moved_n) / (sums[3] + moved_d) - (sums[0] - moved_n) / (sums[1] - moved_d)  # [m]
+            hits += _count_extreme(stats, observed, tol, alternative)
+    return _permutation_p(hits, na.size, n_perm)
+
+
+def stratified_permutation_pvalue(
+    numer: npt.ArrayLike,
+    denom: npt.ArrayLike,
+    is_b: npt.ArrayLike,
+    strata: Iterable[Hashable],
+    *,
+    n_perm: int = 10000,
+    seed: int = 0,
+    alternative: Alternative = "two-sided",
+) -> float:
+    """Monte Carlo permutation p-value for ratio_B == ratio_A when rows cannot be paired.
+
+    numer, denom: float [n] per row of both runs (denom 1 for a plain mean); is_b: bool [n],
+    True for B's rows; strata: hashable [n], the route of each row. Under the null the A/B
+    labels are exchangeable *within* each route (routes fixed), so labels are shuffled
+    inside every route; statistic ratio_B - ratio_A, (1 + hits) / (1 + n_perm).
+    NaN when either side's observed denominator sum is 0.
+    """
+    _check_alternative(alternative)
+    num, den = _as_finite(numer, "numer"), _as_finite(denom, "denom")
+    label = np.asarray(is_b, dtype=bool).reshape(-1)  # [n]
+    if not num.size == den.size == label.size:
+        raise ValueError(f"numer, denom, is_b have {num.size}, {den.size}, {label.size} entries")
     if n_perm < 1:
         raise ValueError(f"n_perm must be >= 1, got {n_perm}")
-    return (1 + _monte_carlo_hits(d, observed, tol, n_perm, seed)) / (1 + n_perm)
+    codes = _group_codes(strata, num.size)
+    totals = np.array([num.sum(), den.sum()])  # [2]
+    b_sums = np.array([num[label].sum(), den[label].sum()])  # [2]
+    if num.size == 0 or b_sums[1] == 0.0 or totals[1] - b_sums[1] == 0.0:
+        return math.nan
+    if not np.any(num):
+        return 1.0
+    observed = float(b_sums[0] / b_sums[1] - (totals[0] - b_sums[0]) / (totals[1] - b_sums[1]))
+    tol = _TIE_RTOL * float(np.sum(np.abs(num)) / min(b_sums[1], totals[1] - b_sums[1]))
+    order = np.argsort(codes, kind="stable")  # rows grouped by stratum
+    num, den, label, codes = num[order], den[order], label[order], codes[order]
+    rng = np.random.Generator(np.random.PCG64(seed))
+    chunk = max(1, _CHUNK_CELLS // num.size)
+    hits = 0
+    with np.errstate(divide="ignore", invalid="ignore"):
+        for start in range(0, n_perm, chunk):
+            m = min(chunk, n_perm - start)
+            perm = np.argsort(codes[None, :] * 2.0 + rng.random((m, num.size)), axis=1)  # [m, n], within strata
+            shuffled = label[perm].astype(np.float64)  # [m, n] 1 where the row is labelled B
+            nb, db = shuffled @ num, shuffled @ den  # [m]
+            stats = nb / db - (totals[0] - nb) / (totals[1] - db)  # [m]
+            hits += _count_extreme(stats, observed, tol, alternative)
+    return (1 + hits) / (1 + n_perm)
+
+
+def poisson_rate_comparison_pvalue(
+    count_a: int, exposure_a: float, count_b: int, exposure_b: float, *, alternative: Alternative = "greater"
+) -> float:
+    """Exact conditional test of rate_B == rate_A for two pooled Poisson counts.
+
+    Given n = count_a + count_b events, count_b ~ Binomial(n, exposure_b / (exposure_a + exposure_b))
+    under the null (the two rates equal); ``"greater"``: B's rate is higher (p = P(X >= count_b)),
+    ``"less"``: lower, ``"two-sided"``: scipy's exact binomial two-sided p. exposures in the rate's
+    denominator unit (km). No events gives 1.0; a non-positive exposure NaN.
+    """
+    _check_alternative(alternative)
+    for k in (count_a, count_b):
+        if k < 0 or int(k) != k:
+            raise ValueError(f"counts must be non-negative integers, got {k}")
+    if not (exposure_a > 0.0 and exposure_b > 0.0):
+        return math.nan
+    n = int(count_a) + int(count_b)
+    if n == 0:
+        return 1.0
+    share = exposure_b / (exposure_a + exposure_b)
+    return float(sps.binomtest(int(count_b), n, share, alternative=alternative).pvalue)
 
 
 # ---------------------------------------------------------------- power and planning
@@ -475,9 +770,13 @@ def min_detectable_difference(
     variances; routes-sampled: between-route spread of route means, an approximation).
     diffs: float [n] B - A per row; groups: hashable [n] route ids. Same unit as diffs. NaN when undefined.
     """
+    return detectable_from_se(standard_error(diffs, groups, design=design), alpha=alpha, power=power)
+
+
+def detectable_from_se(se: float, *, alpha: float = 0.05, power: float = 0.8) -> float:
+    """(z_{1 - alpha/2} + z_{power}) * se: the smallest difference a two-sided test at ``alpha`` detects with ``power``."""
     _check_level(1.0 - alpha)
     _check_level(power)
-    se = standard_error(diffs, groups, design=design)
     return float(sps.norm.ppf(1.0 - alpha / 2.0) + sps.norm.ppf(power)) * se
 
 

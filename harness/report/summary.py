@@ -7,6 +7,12 @@ recomputed from each row (the definition result_parser applies to our JSON, so b
 ``OR = 100 * sum(outside_route_lanes_m / 1000) / sum(km_driven)``; a group with no km driven gets NaN rates.
 Groups are suite x policy x mode, with ``scoring`` added to the key so that two scoring profiles are never
 averaged together.
+
+After those columns (old readers keep working) come the 95 % intervals of ``harness.report.intervals``:
+``intervals`` (the design, ``routes-fixed`` or ``routes-sampled``) and ``level``; ``DS_low, DS_high, RC_low,
+RC_high, IS_low, IS_high``; ``success_rate`` [%] (Bench2Drive: completed with no infraction) with
+``success_rate_low/high``; ``<rate>_low/high`` for every per-km column and OR; ``interval_note`` (why the DS
+interval is NaN, or which routes it holds fixed). docs/statistics.md says how to read them.
 """
 
 from __future__ import annotations
@@ -18,7 +24,9 @@ try:  # POSIX advisory locks; without them appends are still atomic, headers may
     import fcntl
 except ImportError:  # pragma: no cover - non-POSIX
     fcntl = None  # type: ignore[assignment]
-from harness.report.csv_files import PathLike, encode_csv_line, write_atomic
+from harness.metrics.stats import Design
+from harness.report.csv_files import PathLike, encode_csv_line, read_csv_records, write_atomic
+from harness.report.intervals import DEFAULT_DESIGN, DESIGNS, LEVEL, check_design, group_intervals
 from harness.report.rows import RouteRow, km_driven
 
 #: summary per-km columns (the paper's Table 2) -> leaderboard key (= routes.csv count
@@ -60,16 +68,41 @@ def per_km_rates(rows: Sequence[RouteRow]) -> dict[str, float]:
     return out
 
 
+INTERVAL_COLUMNS: tuple[str, ...] = (
+    ("intervals", "level", "DS_low", "DS_high", "RC_low", "RC_high", "IS_low", "IS_high")
+    + ("success_rate", "success_rate_low", "success_rate_high")
+    + tuple(f"{name}_{end}" for name, _ in PER_KM_COLUMNS for end in ("low", "high"))
+    + ("interval_note",)
+)
+
 SUMMARY_COLUMNS: tuple[str, ...] = (
     ("suite", "policy", "mode", "scoring", "routes", "seeds")
     + ("DS_mean", "DS_std", "RC_mean", "RC_std", "IS_mean", "IS_std", "km_driven")
     + tuple(name for name, _ in PER_KM_COLUMNS)
     + ("think_ratio", "realtime_factor")
+    + INTERVAL_COLUMNS
 )
 
 
-def summarize(rows: Sequence[RouteRow]) -> list[dict[str, float | int | str]]:
-    """summary.csv rows (SUMMARY_COLUMNS), one per suite x policy x mode (x scoring), sorted."""
+def _interval_columns(rows: Sequence[RouteRow], design: Design) -> dict[str, float | int | str]:
+    iv = group_intervals(rows, design)
+    rec: dict[str, float | int | str] = {"intervals": design, "level": LEVEL}
+    for score, interval in iv.scores.items():
+        rec[f"{score}_low"], rec[f"{score}_high"] = interval.low, interval.high
+    rec["success_rate"] = iv.success_rate.estimate
+    rec["success_rate_low"], rec["success_rate_high"] = iv.success_rate.low, iv.success_rate.high
+    for name, interval in iv.rates.items():
+        rec[f"{name}_low"], rec[f"{name}_high"] = interval.low, interval.high
+    rec["interval_note"] = iv.note
+    return rec
+
+
+def summarize(rows: Sequence[RouteRow], design: Design = DEFAULT_DESIGN) -> list[dict[str, float | int | str]]:
+    """summary.csv rows (SUMMARY_COLUMNS), one per suite x policy x mode (x scoring), sorted.
+
+    design: how the interval columns resample (``harness.report.intervals``); recorded in ``intervals``.
+    """
+    design = check_design(design)
     groups: dict[tuple[str, str, str, str], list[RouteRow]] = {}
     for r in rows:
         groups.setdefault((r.suite, r.policy, r.mode, r.scoring), []).append(r)
@@ -88,11 +121,23 @@ def summarize(rows: Sequence[RouteRow]) -> list[dict[str, float | int | str]]:
         rec.update(per_km_rates(g))
         rec["think_ratio"] = mean_finite([r.think_ratio for r in g])
         rec["realtime_factor"] = mean_finite([r.realtime_factor for r in g])
+        rec.update(_interval_columns(g, design))
         out.append(rec)
     return out
 
 
-def write_summary(path: PathLike, rows: Sequence[RouteRow]) -> None:
+def write_summary(path: PathLike, rows: Sequence[RouteRow], design: Design = DEFAULT_DESIGN) -> None:
     """Write summary.csv atomically (see ``summarize``)."""
-    body = encode_csv_line(SUMMARY_COLUMNS) + b"".join(encode_csv_line(rec[c] for c in SUMMARY_COLUMNS) for rec in summarize(rows))
+    records = summarize(rows, design)
+    body = encode_csv_line(SUMMARY_COLUMNS) + b"".join(encode_csv_line(rec[c] for c in SUMMARY_COLUMNS) for rec in records)
     write_atomic(path, body)
+
+
+def recorded_design(path: PathLike) -> Design | None:
+    """The interval design an existing summary.csv was written with (None: no file, or written before intervals)."""
+    try:
+        designs = {rec.get("intervals", "") for rec in read_csv_records(path, ("suite",))}
+    except ValueError:  # not a summary.csv: no design to keep
+        return None
+    known = sorted(d for d in designs if d in DESIGNS)
+    return check_design(known[0]) if len(known) == 1 and len(designs) == 1 else None

@@ -12,16 +12,23 @@ from scipy.stats import t as t_dist
 
 from harness.metrics.stats import (
     Interval,
+    binomial_proportion,
     bootstrap_mean,
     bootstrap_ratio,
     bootstrap_replicates,
     correlation,
+    detectable_from_se,
     holm,
     min_detectable_difference,
+    paired_ratio_difference,
+    paired_ratio_pvalue,
     poisson_rate,
+    poisson_rate_comparison_pvalue,
     seeds_needed,
     sign_flip_pvalue,
     standard_error,
+    stratified_permutation_pvalue,
+    unpaired_ratio_difference,
     verdict,
 )
 
@@ -301,3 +308,109 @@ def test_correlation_hand_computed_and_nan_for_constant() -> None:
     assert correlation([1.0, 2.0, 3.0], [1.0, 3.0, 2.0]) == pytest.approx(0.5)
     assert correlation([1.0, 2.0, 3.0], [2.0, 4.0, 6.0]) == pytest.approx(1.0)
     assert math.isnan(correlation([1.0, 2.0, 3.0], [5.0, 5.0, 5.0]))
+
+
+# ---------------------------------------------------------------- one-sided tests, paired ratios, unpaired runs
+
+
+def test_one_sided_sign_flip_hand_enumerated() -> None:
+    # d = (-1, -2, -3), sum -6: of the 8 sign patterns only the observed one reaches <= -6
+    d = [-1.0, -2.0, -3.0]
+    assert sign_flip_pvalue(d, alternative="less") == 1 / 8
+    assert sign_flip_pvalue(d, alternative="greater") == 1.0  # every pattern sum >= -6
+    assert sign_flip_pvalue(d) == 2 / 8
+    # d = (1, -2, 3), sum 2: pattern sums 6, 4, 2, 0, 0, -2, -4, -6 -> 3 of 8 are >= 2, 6 of 8 <= 2
+    assert sign_flip_pvalue([1.0, -2.0, 3.0], alternative="greater") == 3 / 8
+    assert sign_flip_pvalue([1.0, -2.0, 3.0], alternative="less") == 6 / 8
+    assert sign_flip_pvalue([0.0, 0.0], alternative="less") == 1.0
+    with pytest.raises(ValueError, match="alternative"):
+        sign_flip_pvalue([1.0], alternative="lower")  # type: ignore[arg-type]
+
+
+def test_paired_ratio_pvalue_with_unit_denominators_is_the_sign_flip() -> None:
+    rng = np.random.default_rng(3)
+    a, b = rng.poisson(2.0, 10).astype(float), rng.poisson(3.0, 10).astype(float)
+    ones = np.ones(10)
+    for alt in ("two-sided", "less", "greater"):
+        assert paired_ratio_pvalue(a, ones, b, ones, alternative=alt) == pytest.approx(
+            sign_flip_pvalue(b - a, alternative=alt))
+
+
+def test_paired_ratio_pvalue_hand_enumerated() -> None:
+    # two pairs: A (0 events, 1 km), (0, 1 km); B (2 events, 1 km), (1, 3 km). observed 3/4 - 0 = 0.75
+    # swaps: none 0.75; pair 1 -> B (0+1)/(1+3) - A 2/1 = -1.75; pair 2 -> B 2/2 - A 1/4 = 0.75;
+    # both -> B 0 - A 3/4 = -0.75. |stat| >= 0.75: all 4; greater: 0.75, 0.75 -> 2 of 4
+    assert paired_ratio_pvalue([0, 0], [1, 1], [2, 1], [1, 3]) == 1.0
+    assert paired_ratio_pvalue([0, 0], [1, 1], [2, 1], [1, 3], alternative="greater") == 2 / 4
+    assert paired_ratio_pvalue([0, 0], [1, 1], [0, 0], [1, 1]) == 1.0
+    assert math.isnan(paired_ratio_pvalue([1], [0], [1], [1]))
+
+
+def test_paired_ratio_difference_with_unit_denominators_is_the_mean_difference() -> None:
+    rng = np.random.default_rng(4)
+    a, b = rng.normal(50, 20, 12), rng.normal(60, 20, 12)
+    groups = _routes(4, 3)
+    iv = paired_ratio_difference(a, np.ones(12), b, np.ones(12), groups)
+    ref = bootstrap_mean(b - a, groups)
+    assert (iv.estimate, iv.low, iv.high) == pytest.approx((ref.estimate, ref.low, ref.high))
+
+
+def test_paired_ratio_difference_pools_counts_over_km() -> None:
+    # A: 1 event over 2 km -> 0.5/km; B: 3 events over 2 km -> 1.5/km; delta 1.0
+    iv = paired_ratio_difference([1, 0], [1, 1], [2, 1], [1, 1], ["r", "r"])
+    assert iv.estimate == pytest.approx(1.0)
+    assert iv.low <= 1.0 <= iv.high
+    undefined = paired_ratio_difference([1, 0], [1, 1], [2, 1], [1, 1], ["r", "s"])  # one seed per route
+    assert math.isnan(undefined.low) and "seed" in undefined.note
+
+
+def test_unpaired_difference_of_means_and_its_undefined_cases() -> None:
+    rng = np.random.default_rng(5)
+    groups = _routes(3, 4)
+    a, b = rng.normal(50, 10, 12), rng.normal(80, 10, 12)
+    iv = unpaired_ratio_difference(a, np.ones(12), groups, b, np.ones(12), groups)
+    assert iv.estimate == pytest.approx(b.mean() - a.mean())
+    assert iv.low > 0.0 and verdict(iv) == "better"
+    again = unpaired_ratio_difference(a, np.ones(12), groups, b, np.ones(12), groups)
+    assert (again.low, again.high) == (iv.low, iv.high)  # seeded
+    one_seed = unpaired_ratio_difference(a[:3], np.ones(3), ["x", "y", "z"], b, np.ones(12), groups)
+    assert math.isnan(one_seed.low) and one_seed.note.startswith("A: ")
+
+
+def test_stratified_permutation_pvalue_detects_shift_and_not_noise() -> None:
+    rng = np.random.default_rng(6)
+    groups = _routes(3, 5)
+    a = rng.normal(0, 1, 15) + np.repeat([0.0, 10.0, 20.0], 5)  # routes differ a lot, seeds little
+    labels = [False] * 15 + [True] * 15
+    shifted = stratified_permutation_pvalue(np.concatenate([a, a + 3.0]), np.ones(30), labels, groups + groups,
+                                            n_perm=2000)
+    assert shifted < 0.01  # 3 seed-SDs, invisible next to the route spread unless labels stay within routes
+    same = stratified_permutation_pvalue(np.concatenate([a, a]), np.ones(30), labels, groups + groups, n_perm=2000)
+    assert same > 0.5
+
+
+def test_poisson_rate_comparison_hand_computed() -> None:
+    # equal exposure: 0 vs 6 events -> P(X >= 6 | n 6, 1/2) = 1/64
+    assert poisson_rate_comparison_pvalue(0, 1.0, 6, 1.0) == pytest.approx(1 / 64)
+    # B drove twice A's km: share 2/3, P(X >= 2 | n 2) = 4/9
+    assert poisson_rate_comparison_pvalue(0, 1.0, 2, 2.0) == pytest.approx(4 / 9)
+    assert poisson_rate_comparison_pvalue(0, 1.0, 0, 1.0) == 1.0
+    assert poisson_rate_comparison_pvalue(3, 1.0, 0, 1.0, alternative="less") == pytest.approx(1 / 8)
+    assert math.isnan(poisson_rate_comparison_pvalue(1, 0.0, 1, 1.0))
+
+
+def test_binomial_proportion_clopper_pearson() -> None:
+    iv = binomial_proportion(0, 10)
+    assert iv.low == 0.0 and iv.high == pytest.approx(1 - 0.025 ** (1 / 10))  # (1 - high)^10 = 0.025
+    full = binomial_proportion(10, 10)
+    assert full.high == 1.0 and full.low == pytest.approx(0.025 ** (1 / 10))
+    mid = binomial_proportion(5, 10)
+    assert (mid.low, mid.high) == (pytest.approx(0.18709, abs=1e-5), pytest.approx(0.81291, abs=1e-5))
+    assert math.isnan(binomial_proportion(0, 0).estimate)
+    with pytest.raises(ValueError):
+        binomial_proportion(3, 2)
+
+
+def test_detectable_from_se_matches_min_detectable_difference() -> None:
+    diffs, groups = [1.0, 3.0, 2.0, 4.0, 6.0], ["a", "a", "b", "b", "b"]
+    assert detectable_from_se(0.8) == pytest.approx(min_detectable_difference(diffs, groups))
