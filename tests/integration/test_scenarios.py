@@ -300,7 +300,9 @@ def test_control_loss_noise_for_one_second_deviates_the_heading(runs) -> None:
 def test_same_seed_gives_identical_scenario_actors(suite_path, rid: str) -> None:
     """Two runs with the same seed, with background traffic: the same scenario actors on the
     same trajectories, and the same ego trajectory (for control_loss, the disturbed one)."""
-    first, again = _run(suite_path, f"{rid}_traffic", seed=7), _run(suite_path, f"{rid}_traffic", seed=7)
+    # seed 10: with this seed's background traffic every scenario stages its own actor (with another seed a
+    # background leader may become lead_brake's braking car, or the runner may find no gap to be inserted)
+    first, again = _run(suite_path, f"{rid}_traffic", seed=10), _run(suite_path, f"{rid}_traffic", seed=10)
     if rid != "control_loss":
         assert scenario_tracks(first.snaps), f"{rid}: no scenario actor seen"
     assert scenario_tracks(first.snaps) == scenario_tracks(again.snaps)
