@@ -26,6 +26,16 @@ SCENARIO_TYPES = (
 
 BUNDLED_SUITES_DIR = Path(__file__).resolve().parent.parent / "networks"
 
+#: CARLA towns a suite may name as the one it imitates (``carla_town``; CARLA 0.9.x maps)
+CARLA_TOWNS = ("Town01", "Town02", "Town03", "Town04", "Town05", "Town06", "Town07", "Town10HD",
+               "Town11", "Town12", "Town13", "Town15")
+#: the towns TransFuser's tools/result_parser.py has map images for (its ``towns`` list)
+RESULT_PARSER_TOWNS = ("Town01", "Town02", "Town03", "Town04", "Town05", "Town06")
+#: ``route_length``: which length per-km rates use (and the JSON's ``meta.route_length``)
+ROUTE_LENGTH_DENSE = "dense"  # the 1 m route (leaderboard-2.0's compute_route_length of the dense route)
+ROUTE_LENGTH_WAYPOINTS = "waypoints"  # leaderboard-1.0: straight lines between the given waypoints
+ROUTE_LENGTHS = (ROUTE_LENGTH_DENSE, ROUTE_LENGTH_WAYPOINTS)
+
 
 class SuiteError(ValueError):
     """A suite file is malformed or does not match its network."""
@@ -74,9 +84,33 @@ class Suite:
     plan_every: int  # planner period [ticks]
     traffic: TrafficSpec
     routes: tuple[RouteSpec, ...]
+    carla_town: str = ""  # the CARLA town it imitates (one of CARLA_TOWNS), "" if none
+    route_length: str = ROUTE_LENGTH_DENSE  # per-km length: "dense" | "waypoints" (ROUTE_LENGTHS)
+
+    def __post_init__(self) -> None:
+        if self.carla_town and self.carla_town not in CARLA_TOWNS:
+            raise SuiteError(self.path, f"unknown CARLA town; known: {list(CARLA_TOWNS)}", field="carla_town",
+                             value=self.carla_town)
+        if self.route_length not in ROUTE_LENGTHS:
+            raise SuiteError(self.path, f"must be one of {list(ROUTE_LENGTHS)}", field="route_length",
+                             value=self.route_length)
 
 
-_SUITE_KEYS = {"name", "network", "step_length", "plan_every", "traffic", "routes"}
+def waypoint_length_m(waypoints: tuple[tuple[float, float], ...]) -> float:
+    """[m] the leaderboard-1.0 route length: straight lines between consecutive waypoints
+    (statistics_manager.py ``compute_route_length`` over ``config.trajectory``)."""
+    return math.fsum(math.dist(a, b) for a, b in zip(waypoints, waypoints[1:], strict=False))
+
+
+def per_km_length_m(suite: Suite, spec: RouteSpec, dense_length_m: float) -> float:
+    """[m] the route length per-km rates use: the waypoints' straight lines when the suite says
+    ``route_length: waypoints`` and the route is given by waypoints, else the dense length."""
+    if suite.route_length == ROUTE_LENGTH_WAYPOINTS and len(spec.waypoints) >= 2:
+        return waypoint_length_m(spec.waypoints)
+    return dense_length_m
+
+
+_SUITE_KEYS = {"name", "network", "step_length", "plan_every", "traffic", "routes", "carla_town", "route_length"}
 _ROUTE_KEYS = {"id", "edges", "waypoints", "traffic", "scenarios"}
 _TRAFFIC_KEYS = {f.name for f in fields(TrafficSpec)}
 _SCENARIO_KEYS = {"type", "at"}
@@ -198,4 +232,11 @@ def load_suite(name_or_path: str | Path) -> Suite:
     dup = sorted({i for i in ids if ids.count(i) > 1})
     if dup:
         raise SuiteError(file, "duplicate route id", dup[0], "id", dup[0])
-    return Suite(name, file, network, poly if poly.is_file() else None, float(step), plan_every, traffic, routes)
+    town = raw.get("carla_town", "")
+    if not isinstance(town, str):
+        raise SuiteError(file, "must be a CARLA town name", field="carla_town", value=town)
+    length = raw.get("route_length", ROUTE_LENGTH_DENSE)
+    if not isinstance(length, str):
+        raise SuiteError(file, f"must be one of {list(ROUTE_LENGTHS)}", field="route_length", value=length)
+    return Suite(name, file, network, poly if poly.is_file() else None, float(step), plan_every, traffic, routes,
+                 carla_town=town, route_length=length)

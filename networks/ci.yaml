@@ -7,6 +7,7 @@
 #   Pedestrians: 20 (walking the sidewalks and crossings).
 name: ci
 network: ci_town.net.xml
+carla_town: Town01
 step_length: 0.05
 plan_every: 2
 traffic: {vehicles: 30, pedestrians: 20}

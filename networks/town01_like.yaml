@@ -7,6 +7,7 @@
 #   Pedestrians: 60 (walking the sidewalks and crossings).
 name: town01_like
 network: town01_like.net.xml
+carla_town: Town01
 step_length: 0.05
 plan_every: 2
 traffic: {vehicles: 85, pedestrians: 60}

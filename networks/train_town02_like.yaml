@@ -7,6 +7,7 @@
 #   Pedestrians: 50 (walking the sidewalks and crossings).
 name: train_town02_like
 network: town02_like.net.xml
+carla_town: Town02
 step_length: 0.05
 plan_every: 2
 traffic: {vehicles: 70, pedestrians: 50}

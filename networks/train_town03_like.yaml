@@ -7,6 +7,7 @@
 #   Pedestrians: 70 (walking the sidewalks and crossings).
 name: train_town03_like
 network: town03_like.net.xml
+carla_town: Town03
 step_length: 0.05
 plan_every: 2
 traffic: {vehicles: 100, pedestrians: 70}

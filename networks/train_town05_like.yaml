@@ -7,6 +7,7 @@
 #   Pedestrians: 100 (walking the sidewalks and crossings).
 name: train_town05_like
 network: town05_like.net.xml
+carla_town: Town05
 step_length: 0.05
 plan_every: 2
 traffic: {vehicles: 270, pedestrians: 100}

@@ -118,7 +118,8 @@ def run_suite(req: RunRequest) -> Path:
     out = req.out or Path("results") / f"{suite.name}-{req.policy.replace('/', '_').replace(':', '_')}-{req.mode}-{now_stamp()}"
     out.mkdir(parents=True, exist_ok=True)
     write_routes_xml(out / "routes.xml", suite.name,
-                     [(routes[i].index, [(float(x), float(y)) for x, y in routes[i].points[::50]]) for i in ids])
+                     [(routes[i].index, [(float(x), float(y)) for x, y in routes[i].points[::50]]) for i in ids],
+                     town=suite.carla_town)
     stats_csv = str((out / "planner_stats.csv").resolve()) if planner_process else ""
     jobs = [RouteJob(str(suite.path), rid, seed, req.policy, req.mode, req.scoring, req.policy_kwargs, req.video,
                      planner_process=planner_process, planner_timeout_s=req.planner_timeout_s,

@@ -31,7 +31,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from harness.metrics.stats import bootstrap_mean, holm, poisson_rate_comparison_pvalue, sign_flip_pvalue
-from harness.metrics.statuses import STATUS_AGENT_CRASHED, STATUS_SIMULATION_CRASHED
+from harness.metrics.statuses import STATUS_AGENT_CRASHED, STATUS_AGENT_SETUP, STATUS_SIMULATION_CRASHED
 from harness.report.paired import Pair, PairingError, check_same_benchmark, listing
 from harness.report.rows import RouteRow, km_driven
 
@@ -43,7 +43,7 @@ GATE_N_PERM = 10000  # Monte Carlo sign patterns beyond 16 pairs
 GATE_N_BOOT = 4000  # replicates of the printed interval
 GATE_SEED = 0  # PCG64 seed of the permutations and the bootstrap
 COUNT_KINDS = ("red_light", "stop_infraction", "collisions_pedestrian", "collisions_vehicle", "collisions_layout")
-CRASH_STATUSES = (STATUS_AGENT_CRASHED, STATUS_SIMULATION_CRASHED, "Failed - Agent couldn't be set up")
+CRASH_STATUSES = (STATUS_AGENT_CRASHED, STATUS_SIMULATION_CRASHED, STATUS_AGENT_SETUP)
 LEGACY_CRASH_PREFIXES = ("Failed - planner", "Failed - simulation", "Failed - worker", "Failed - ray")
 
 

@@ -34,7 +34,7 @@ from harness.metrics.stats import (
     bootstrap_ratio,
     poisson_rate,
 )
-from harness.metrics.statuses import STATUS_COMPLETED
+from harness.metrics.statuses import STATUS_COMPLETED, STATUS_PERFECT
 from harness.report.rows import RouteRow, km_driven
 
 LEVEL = 0.95  # two-sided level of every interval in a run's summary
@@ -42,11 +42,11 @@ N_BOOT = 4000  # bootstrap replicates
 BOOTSTRAP_SEED = 0  # PCG64 seed of every summary bootstrap: rebuilding a report gives identical numbers
 DEFAULT_DESIGN: Design = "routes-fixed"
 DESIGNS: tuple[str, ...] = get_args(Design)
-SUCCESS_STATUSES = (STATUS_COMPLETED, "Perfect")  # leaderboard-1.0 / leaderboard-2.0 strings of a finished route
+SUCCESS_STATUSES = (STATUS_COMPLETED, STATUS_PERFECT)  # leaderboard-1.0 / leaderboard-2.0 strings of a finished route
 RC_COMPLETE = 100.0 - 1e-9  # [%] route completion counted as complete
 #: routes.csv count columns that must all be 0 for a success (Bench2Drive: no infraction but minimum speed)
 SUCCESS_ZERO_COUNTS = ("collisions_pedestrian", "collisions_vehicle", "collisions_layout", "red_light",
-                       "stop_infraction", "route_dev", "route_timeout", "vehicle_blocked")
+                       "stop_infraction", "route_dev", "route_timeout", "vehicle_blocked", "scenario_timeouts")
 #: summary per-km column -> routes.csv count column (OR is a ratio of metres, handled apart)
 COUNT_RATE_COLUMNS: tuple[tuple[str, str], ...] = (
     ("Ped", "collisions_pedestrian"),

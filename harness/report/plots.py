@@ -16,7 +16,7 @@ from typing import Any
 import numpy as np
 
 from harness.metrics.stats import Design, Interval
-from harness.metrics.statuses import STATUS_COMPLETED
+from harness.metrics.statuses import STATUS_COMPLETED, STATUS_PERFECT
 from harness.report.intervals import (
     DEFAULT_DESIGN,
     LEVEL,
@@ -74,7 +74,7 @@ def _pyplot() -> Any:
 
 
 def status_colour(status: str) -> str:
-    if status == STATUS_COMPLETED:
+    if status in (STATUS_COMPLETED, STATUS_PERFECT):
         return COLOUR_COMPLETED
     if status.startswith(AGENT_ENDINGS):
         return COLOUR_AGENT_FAILED

@@ -1,9 +1,15 @@
 """The rows of ``routes.csv`` and ``infractions.csv`` (SPEC §8): their dataclasses, columns, readers and writers.
 
-- ``routes.csv`` has exactly SPEC §8's 32 columns in order, **plus one trailing column
-  ``route_index``** (the route's position in its suite, needed for the leaderboard's
-  ``RouteScenario_<n>``). Readers map columns by header name; a file without
-  ``route_index`` reads as ``route_index = -1``.
+- ``routes.csv`` has exactly SPEC §8's 32 columns in order, **then trailing columns of ours**
+  (``ROUTE_EXTRA_COLUMNS``): ``route_index`` (the route's position in its suite, needed for the
+  leaderboard's ``RouteScenario_<n>``), ``reason`` (our own words for a failure: the planner's
+  exception, SUMO's error; ``status`` holds only the leaderboard's string), ``carla_town`` (the CARLA
+  town the suite imitates), ``route_length_dense_m`` (the dense route's length; ``route_length_m`` is
+  the per-km length, the leaderboard's straight lines between waypoints where the suite asks for it),
+  LB-2.0's ``min_speed`` / ``min_speed_infractions`` / ``scenario_timeouts``, and Bench2Drive's
+  ``success`` / ``efficiency`` / ``smoothness`` (``harness.metrics.bench2drive``). Readers map columns
+  by header name; a file without the trailing columns reads with their defaults (``route_index = -1``,
+  NaN, 0, "").
 - ``infractions.csv`` has SPEC §8's 9 columns plus a trailing ``value`` (1 for counted
   events, metres for ``outside_route_lanes``), so the file is self-contained.
 - Appends are durable and atomic per line (``harness.report.csv_files``).
@@ -11,6 +17,7 @@
 
 from __future__ import annotations
 
+import math
 import os
 import warnings
 from collections.abc import Iterable, Mapping, Sequence
@@ -18,11 +25,6 @@ from dataclasses import astuple, dataclass, fields
 from typing import Any
 
 from harness.records import InfractionEvent
-
-try:  # POSIX advisory locks; without them appends are still atomic, headers may repeat
-    import fcntl
-except ImportError:  # pragma: no cover - non-POSIX
-    fcntl = None  # type: ignore[assignment]
 from harness.report.csv_files import PathLike, append_csv, encode_csv_line, read_csv_records
 
 # ---------------------------------------------------------------- rows
@@ -37,13 +39,13 @@ class RouteRow:
     seed: int
     policy: str
     mode: str  # instant | thinking | auto
-    scoring: str  # longest6 | leaderboard-1.0
-    status: str  # "Completed" | "Failed - <reason>" (leaderboard strings, STATUS_*)
-    termination: str  # completed | route_deviation | blocked | timeout | error
+    scoring: str  # longest6 | leaderboard-1.0 | leaderboard-2.0 | leaderboard-2.1
+    status: str  # the dialect's leaderboard string: "Completed" | "Perfect" (2.x) | "Failed - <LB message>"
+    termination: str  # completed | route_deviation | vehicle_blocked | route_timeout | "" (a failure)
     DS: float  # [0-100] driving score
     RC: float  # [0-100] route completion
     IS: float  # [0-1] infraction score (penalty)
-    route_length_m: float  # [m]
+    route_length_m: float  # [m] the length per-km rates use (dense, or the waypoints' straight lines)
     km_driven: float  # [km] route_length_km * RC / 100
     collisions_pedestrian: int  # count
     collisions_vehicle: int  # count
@@ -64,7 +66,16 @@ class RouteRow:
     harness_version: str
     sumo_version: str
     config_hash: str
-    route_index: int  # position of the route in its suite; NOT a SPEC column (trailing extra)
+    route_index: int  # position of the route in its suite; NOT a SPEC column (trailing extras from here)
+    reason: str = ""  # our own words for a failure ("planner exception: ...", "simulation error: ..."), else ""
+    carla_town: str = ""  # the CARLA town the suite imitates (suite key carla_town), "" if none
+    route_length_dense_m: float = math.nan  # [m] the dense (1 m) route's length
+    min_speed: float = math.nan  # [%] LB-2.0 MinimumSpeedRouteTest actual_value (mean of its 4 checkpoints)
+    min_speed_infractions: int = 0  # count of LB-2.0 checkpoints below 100 % (penalised under 2.x only)
+    scenario_timeouts: int = 0  # count (LB-2.0 ScenarioTimeoutTest; 2.x dialects only)
+    success: float = math.nan  # 1.0 / 0.0: Bench2Drive success; NaN when not known (older files)
+    efficiency: float = math.nan  # [%] Bench2Drive driving efficiency (20 checkpoints); NaN if none
+    smoothness: float = math.nan  # [0-1] Bench2Drive driving smoothness (comfortable 2 s windows)
 
     def __post_init__(self) -> None:
         _coerce_fields(self)
@@ -82,7 +93,7 @@ class InfractionRow:
     y: float  # [m] world
     actor_id: str  # other actor's id; the tls id for red_light, the stop's id for stop_infraction
     actor_type: str
-    penalty: float  # [-] multiplicative IS factor applied for this event (1.0 = none)
+    penalty: float  # [-] IS factor of this event (1.0 = none); leaderboard-2.1: its weight in Σw (0 = none)
     value: float = 1.0  # count (1) or metres (outside_route_lanes); NOT a SPEC column
 
     def __post_init__(self) -> None:
@@ -106,8 +117,10 @@ class InfractionRow:
 
 RunKey = tuple[str, int, str, str]  # (route_id, seed, policy, mode)
 
-ROUTE_COLUMNS: tuple[str, ...] = tuple(f.name for f in fields(RouteRow))[:-1]  # the 32 SPEC columns
-ROUTE_CSV_HEADER: tuple[str, ...] = ROUTE_COLUMNS + ("route_index",)
+SPEC_ROUTE_COLUMN_COUNT = 32
+ROUTE_COLUMNS: tuple[str, ...] = tuple(f.name for f in fields(RouteRow))[:SPEC_ROUTE_COLUMN_COUNT]  # SPEC §8
+ROUTE_EXTRA_COLUMNS: tuple[str, ...] = tuple(f.name for f in fields(RouteRow))[SPEC_ROUTE_COLUMN_COUNT:]
+ROUTE_CSV_HEADER: tuple[str, ...] = ROUTE_COLUMNS + ROUTE_EXTRA_COLUMNS
 INFRACTION_COLUMNS: tuple[str, ...] = tuple(f.name for f in fields(InfractionRow))[:-1]  # the 9 SPEC columns
 INFRACTION_CSV_HEADER: tuple[str, ...] = INFRACTION_COLUMNS + ("value",)
 
@@ -200,5 +213,6 @@ def group_infractions(rows: Iterable[InfractionRow]) -> dict[tuple[str, int], li
 
 
 def km_driven(row: RouteRow) -> float:
-    """[km] route_length_km * RC / 100 (result_parser's definition)."""
+    """[km] route_length_km * RC / 100 (result_parser's definition; ``route_length_m`` is the per-km length
+    the JSON's ``meta.route_length`` carries too, so summary.csv and result_parser agree)."""
     return row.route_length_m / 1000.0 * row.RC / 100.0

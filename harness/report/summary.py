@@ -20,11 +20,7 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 
-try:  # POSIX advisory locks; without them appends are still atomic, headers may repeat
-    import fcntl
-except ImportError:  # pragma: no cover - non-POSIX
-    fcntl = None  # type: ignore[assignment]
-from harness.metrics.stats import Design
+from harness.metrics.stats import Design, bootstrap_mean
 from harness.report.csv_files import PathLike, encode_csv_line, read_csv_records, write_atomic
 from harness.report.intervals import DEFAULT_DESIGN, DESIGNS, LEVEL, check_design, group_intervals
 from harness.report.rows import RouteRow, km_driven
@@ -73,6 +69,7 @@ INTERVAL_COLUMNS: tuple[str, ...] = (
     + ("success_rate", "success_rate_low", "success_rate_high")
     + tuple(f"{name}_{end}" for name, _ in PER_KM_COLUMNS for end in ("low", "high"))
     + ("interval_note",)
+    + ("efficiency", "efficiency_low", "efficiency_high", "smoothness", "smoothness_low", "smoothness_high")
 )
 
 SUMMARY_COLUMNS: tuple[str, ...] = (
@@ -94,6 +91,15 @@ def _interval_columns(rows: Sequence[RouteRow], design: Design) -> dict[str, flo
     for name, interval in iv.rates.items():
         rec[f"{name}_low"], rec[f"{name}_high"] = interval.low, interval.high
     rec["interval_note"] = iv.note
+    for name in ("efficiency", "smoothness"):  # Bench2Drive's, per route run (harness.metrics.bench2drive)
+        ordered = sorted(rows, key=lambda r: (r.route_id, r.seed))  # finishing order must not change the bootstrap
+        pairs = [(getattr(r, name, math.nan), r.route_id) for r in ordered]
+        pairs = [(v, g) for v, g in pairs if math.isfinite(v)]
+        if pairs:
+            b2d = bootstrap_mean([v for v, _ in pairs], [g for _, g in pairs], design=design)
+            rec[name], rec[f"{name}_low"], rec[f"{name}_high"] = b2d.estimate, b2d.low, b2d.high
+        else:
+            rec[name] = rec[f"{name}_low"] = rec[f"{name}_high"] = math.nan
     return rec
 
 

@@ -13,7 +13,7 @@ import numpy as np
 from harness.act.control import Controller, bicycle_step, reproject_waypoints
 from harness.api import Observation, Plan, PlanError, Policy, RouteInfo
 from harness.metrics.criteria import Criteria
-from harness.metrics.statuses import STATUS_COMPLETED, TERMINATION_STATUS
+from harness.metrics.statuses import DIALECT_LB10, route_status
 from harness.records import EgoState, InfractionEvent, Snapshot
 from harness.route import Route
 from harness.run.dagger import HandoverSchedule, expert_drives
@@ -38,6 +38,10 @@ class PlannerFailure(RuntimeError):
     """The policy raised, timed out or returned an invalid plan."""
 
 
+class PlannerSetupFailure(PlannerFailure):
+    """The policy could not be reset for the route (the leaderboard's agent set-up)."""
+
+
 @dataclass(frozen=True)
 class EpisodeConfig:
     step_length: float = 0.05  # [s]
@@ -51,8 +55,10 @@ class EpisodeConfig:
 class EpisodeLog:
     route: Route
     seed: int
-    status: str = "Completed"  # "Completed" | "Failed - <reason>"
+    status: str = "Completed"  # leaderboard-1.0 status (statuses.route_status); the row gets its dialect's
     termination: str = ""  # criteria termination, or "" for a failure before it
+    failure: str = ""  # "" | a statuses.FAILURE_KINDS key: agent_setup, agent_crashed, simulation_crashed
+    reason: str = ""  # our own words for the failure (exception text), "" without one
     events: list[InfractionEvent] = field(default_factory=list)
     route_completion: float = 0.0  # [%]
     metres_completed: float = 0.0  # [m]
@@ -83,6 +89,11 @@ def _ask(policy: Policy, obs: Observation) -> Plan:
         raise PlannerFailure(f"planner exception: {type(exc).__name__}: {exc}") from exc
     if not isinstance(plan, Plan):
         raise PlannerFailure(f"planner invalid plan: returned {type(plan).__name__}, not Plan")
+    if not np.isfinite(plan.waypoints).all():  # a validated Plan whose array was changed afterwards
+        try:
+            Plan(plan.waypoints, plan.mode, plan.think_score)  # the same check and words as the planner process
+        except PlanError as exc:
+            raise PlannerFailure(f"planner invalid plan: {exc}") from exc
     return plan
 
 
@@ -104,7 +115,12 @@ def run_episode(world: WorldLike, policy: Policy, route: Route, criteria: Criter
     expert = not controlled  # who drives now: SUMO's driver model (True) or the policy via the controller
     try:
         ego = world.insert_ego(route, controlled)
-        policy.reset(info)
+        try:
+            policy.reset(info)
+        except PlannerFailure as exc:  # e.g. its planner process could not be restarted
+            raise PlannerSetupFailure(str(exc)) from exc
+        except Exception as exc:  # noqa: BLE001 - a policy that cannot start this route fails its row
+            raise PlannerSetupFailure(f"planner reset failed: {type(exc).__name__}: {exc}") from exc
         for tick in range(max_ticks):
             snap = world.snapshot()
             ego = snap.ego
@@ -143,14 +159,15 @@ def run_episode(world: WorldLike, policy: Policy, route: Route, criteria: Criter
             world.step()
         else:
             log.termination = criteria.termination or "route_timeout"
+    except PlannerSetupFailure as exc:
+        log.failure, log.reason = "agent_setup", str(exc)
     except PlannerFailure as exc:
-        log.status = f"Failed - {exc}"
+        log.failure, log.reason = "agent_crashed", str(exc)
     except Exception as exc:  # noqa: BLE001 - a SUMO error ends the route as a failed row
-        log.status = f"Failed - simulation error: {type(exc).__name__}: {exc}"
+        log.failure, log.reason = "simulation_crashed", f"simulation error: {type(exc).__name__}: {exc}"
     log.events.extend(criteria.finish())  # the outside-lanes event, also for failed routes
     log.termination = criteria.termination or log.termination
-    if log.status == STATUS_COMPLETED and log.termination != "completed":
-        log.status = TERMINATION_STATUS.get(log.termination, STATUS_COMPLETED)
+    log.status = route_status(DIALECT_LB10, log.termination, log.failure)
     log.route_completion = criteria.route_completion
     log.metres_completed = criteria.lane_metres_passed  # the leaderboard's IS denominator
     log.outside_m = criteria.outside_m

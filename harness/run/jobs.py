@@ -14,8 +14,11 @@ from typing import Any
 
 import numpy as np
 
-from harness.metrics.criteria import Criteria
+from harness.metrics.bench2drive import efficiency, smoothness, success
+from harness.metrics.criteria import Criteria, rules_for
+from harness.metrics.min_speed import MIN_SPEED_SUCCESS_PCT, scenario_windows
 from harness.metrics.scoring import PROFILES, RouteScore, score_route
+from harness.metrics.statuses import DIALECT_LB10, route_status
 from harness.records import InfractionEvent
 from harness.report.rows import RouteRow
 from harness.route import Route
@@ -23,9 +26,11 @@ from harness.run.dagger import HandoverSchedule, expert_steps
 from harness.run.episode import EpisodeConfig, EpisodeLog, route_info, run_episode
 from harness.sense.bev import BevRenderer, BevSpec
 from harness.sense.static_map import StaticMap
-from harness.suite import Suite, load_suite
+from harness.suite import RouteSpec, Suite, load_suite, per_km_length_m
 from harness.sumo.netmap import load_static_map
 from harness.sumo.routing import resolve_route
+from harness.sumo.scenarios import TRIGGER_LEAD_M
+from harness.sumo.traffic import BG_VEHICLE_PREFIX
 
 
 @dataclass(frozen=True)
@@ -35,7 +40,7 @@ class RouteJob:
     seed: int
     policy: str  # built-in name or plug-in spec
     mode: str  # "instant" | "thinking" | "auto" (passed to policies that take it)
-    scoring: str  # "longest6" | "leaderboard-1.0"
+    scoring: str  # "longest6" | "leaderboard-1.0" | "leaderboard-2.0" | "leaderboard-2.1"
     policy_kwargs: tuple[tuple[str, Any], ...] = ()
     record_frames: bool = False
     keep_snapshots: bool = False
@@ -122,9 +127,15 @@ def _accepts_mode(policy: str) -> bool:
     return policy in ("futurex",)
 
 
-def event_penalty(kind: str, scoring: str) -> float:
-    """The IS factor one event of ``kind`` costs under a scoring profile (1.0 if none)."""
-    return float(PROFILES[scoring].penalties().get(kind, 1.0))
+def _is_background(vehicle_id: str) -> bool:
+    """Background traffic for the minimum speed (LB-2.0: role_name 'background'; not scenario actors)."""
+    return vehicle_id.startswith(BG_VEHICLE_PREFIX)
+
+
+def make_criteria(job: RouteJob, spec: RouteSpec, route: Route, smap: StaticMap) -> Criteria:
+    """The route's Criteria under its dialect's rules (2.x: red-light line, min speed, scenario timeouts)."""
+    windows = scenario_windows([(s.type, s.at) for s in spec.scenarios], dict(TRIGGER_LEAD_M))
+    return Criteria(route, smap, rules_for(job.scoring), windows, _is_background)
 
 
 def execute_job(job: RouteJob, world_factory: Any = None) -> JobResult:
@@ -138,12 +149,13 @@ def execute_job(job: RouteJob, world_factory: Any = None) -> JobResult:
     cfg = EpisodeConfig(suite.step_length, suite.plan_every, job.keep_snapshots or bool(job.collect_dir),
                         job.record_frames, job.handover)
     info = route_info(route, suite.name, job.seed)
-    criteria = Criteria(route, smap)
+    criteria = make_criteria(job, spec, route, smap)
     sumo_version = ""
     try:
         policy = _policy(job)
     except Exception as exc:  # noqa: BLE001 - a policy that cannot be built fails its rows
-        log = EpisodeLog(route=route, seed=job.seed, status=f"Failed - planner could not be built: {exc}")
+        log = EpisodeLog(route=route, seed=job.seed, status=route_status(DIALECT_LB10, "", "agent_setup"),
+                         failure="agent_setup", reason=f"planner could not be built: {exc}")
     else:
         factory = world_factory or World
         world = factory(WorldConfig(suite.network, suite.poly, suite.step_length, job.seed,
@@ -154,10 +166,11 @@ def execute_job(job: RouteJob, world_factory: Any = None) -> JobResult:
         finally:
             world.close()
             _close_policy(job, policy)
-    score = score_route(log.events, log.route_completion, log.outside_m, log.metres_completed, route.length_m,
-                        PROFILES[job.scoring])
-    row = make_row(job, suite, route, log, score, sumo_version)
-    penalties = [event_penalty(e.kind, job.scoring) for e in log.events]
+    profile = PROFILES[job.scoring]
+    length_m = per_km_length_m(suite, spec, route.length_m)  # [m] what per-km rates and the JSON use
+    score = score_route(log.events, log.route_completion, log.outside_m, log.metres_completed, length_m, profile)
+    row = make_row(job, suite, route, log, score, sumo_version, criteria)
+    penalties = [profile.event_penalty(e) for e in log.events]
     if job.collect_dir:
         _save_collected(job, suite, route, log, row)
     keep = job.record_frames or job.keep_snapshots
@@ -169,7 +182,7 @@ def _save_collected(job: RouteJob, suite: Suite, route: Route, log: EpisodeLog, 
 
     meta = {"suite": suite.name, "suite_path": str(suite.path), "route_id": job.route_id, "seed": job.seed,
             "policy": job.policy, "step_length": suite.step_length, "sample_every_ticks": job.collect_every,
-            "status": row.status, "DS": row.DS, "RC": row.RC, "harness_version": harness_version()}
+            "status": row.status, "reason": row.reason, "DS": row.DS, "RC": row.RC, "harness_version": harness_version()}
     path = Path(job.collect_dir) / f"{job.route_id}_seed{job.seed}.npz"
     extra = {"route_points": route.points, "route_commands": route.commands}  # [M, 2] [m], int8 [M]
     if job.handover is not None:  # which saved steps the autopilot drove: only those give labels
@@ -181,14 +194,18 @@ def _save_collected(job: RouteJob, suite: Suite, route: Route, log: EpisodeLog, 
     log.snapshots.clear()
 
 
-def make_row(job: RouteJob, suite: Suite, route: Route, log: EpisodeLog, score: RouteScore, sumo_version: str) -> RouteRow:
+def make_row(job: RouteJob, suite: Suite, route: Route, log: EpisodeLog, score: RouteScore, sumo_version: str,
+             criteria: Criteria | None = None) -> RouteRow:
     c = score.counts
     thinking = [m == "thinking" for m in log.plan_modes]
     ms = np.asarray(log.planner_ms, dtype=np.float64)
+    status = route_status(job.scoring, log.termination, log.failure, sum(c.values()))
+    ran = criteria is not None and log.ticks > 0
+    speed_values = criteria.min_speed.values if ran and criteria is not None else []
     return RouteRow(
         suite=suite.name, route_id=route.id, seed=job.seed, policy=job.policy, mode=job.mode, scoring=job.scoring,
-        status=log.status, termination=log.termination,
-        DS=score.ds, RC=score.rc, IS=score.is_, route_length_m=route.length_m, km_driven=score.km_driven,
+        status=status, termination=log.termination,
+        DS=score.ds, RC=score.rc, IS=score.is_, route_length_m=score.route_length_m, km_driven=score.km_driven,
         collisions_pedestrian=c["collisions_pedestrian"], collisions_vehicle=c["collisions_vehicle"],
         collisions_layout=c["collisions_layout"], red_light=c["red_light"], stop_infraction=c["stop_infraction"],
         outside_route_lanes_m=score.outside_route_lanes_m, route_dev=c["route_dev"],
@@ -199,5 +216,11 @@ def make_row(job: RouteJob, suite: Suite, route: Route, log: EpisodeLog, score: 
         ticks=log.ticks, sim_time_s=log.sim_time_s, wall_time_s=log.wall_time_s,
         realtime_factor=log.sim_time_s / log.wall_time_s if log.wall_time_s > 0 else math.nan,
         harness_version=harness_version(), sumo_version=sumo_version, config_hash=config_hash(job),
-        route_index=route.index,
+        route_index=route.index, reason=log.reason, carla_town=suite.carla_town, route_length_dense_m=route.length_m,
+        min_speed=criteria.min_speed.actual_value if ran and criteria is not None else math.nan,
+        min_speed_infractions=sum(v < MIN_SPEED_SUCCESS_PCT for v in speed_values),
+        scenario_timeouts=c["scenario_timeouts"],
+        success=float(success(status, c, score.outside_route_lanes_m)),
+        efficiency=efficiency(criteria.b2d_min_speed.values) if ran and criteria is not None else math.nan,
+        smoothness=smoothness(np.asarray(log.ego_track, dtype=np.float64)) if log.ego_track else math.nan,
     )

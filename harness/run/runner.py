@@ -19,6 +19,7 @@ from multiprocessing.connection import Connection, wait
 from pathlib import Path
 from typing import Any
 
+from harness.metrics.statuses import route_status
 from harness.report.rows import (
     InfractionRow,
     RouteRow,
@@ -75,16 +76,17 @@ class _Worker:
 
 
 def failed_result(job: RouteJob, reason: str, route_length_m: float = math.nan, route_index: int = -1) -> JobResult:
-    """A row for a route run that produced no result (its worker died)."""
+    """A row for a route run that produced no result (its worker or Ray task died): the leaderboard's
+    ``Failed - Simulation crashed``, our ``reason`` in its own column."""
     nan = math.nan
     row = RouteRow(
         suite="", route_id=job.route_id, seed=job.seed, policy=job.policy, mode=job.mode, scoring=job.scoring,
-        status=f"Failed - {reason}", termination="", DS=0.0, RC=0.0, IS=1.0, route_length_m=route_length_m,
+        status=route_status(job.scoring, "", "simulation_crashed"), termination="", DS=0.0, RC=0.0, IS=1.0, route_length_m=route_length_m,
         km_driven=0.0, collisions_pedestrian=0, collisions_vehicle=0, collisions_layout=0, red_light=0,
         stop_infraction=0, outside_route_lanes_m=0.0, route_dev=0, route_timeout=0, vehicle_blocked=0,
         think_ratio=nan, planner_ms_mean=nan, planner_ms_p95=nan, ticks=0, sim_time_s=0.0, wall_time_s=0.0,
         realtime_factor=nan, harness_version=harness_version(), sumo_version="", config_hash=config_hash(job),
-        route_index=route_index,
+        route_index=route_index, reason=reason, route_length_dense_m=route_length_m, success=0.0,
     )
     return JobResult(row, [], [])
 

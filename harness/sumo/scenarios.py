@@ -500,9 +500,12 @@ class ScenarioDirector:
         if not edges:
             return
         pos = min(self.sim.vehicle.getLanePosition("ego") + 12.0, self.sim.lane.getLength(lane) - 1.0)
+        # a bit faster than the ego, but never above the lane's limit: SUMO refuses (raises) a departure speed
+        # above limit x speed factor, and scenario cars keep the vType's factor 1.0 (traffic.py)
+        speed = min(max(ego.speed + 1.0, 5.0), self.sim.lane.getMaxSpeed(f"{edge}_{side}"))
         self.sim.route.add(f"r_{vid}", edges)
         self.sim.vehicle.add(vid, f"r_{vid}", typeID="bg_car", departLane=str(side), departPos=f"{pos:.2f}",
-                             departSpeed=f"{max(ego.speed + 1.0, 5.0):.2f}")
+                             departSpeed=f"{speed:.2f}")
         self.sim.vehicle.setLaneChangeMode(vid, 0)
         act.actor = vid
         act.data["target"] = int(idx)

@@ -34,6 +34,7 @@ class SuiteSpec:
     file: str
     town: str
     title: str
+    carla_town: str  # the CARLA town the suite imitates (suite key carla_town; TransFuser's result_parser maps)
     targets: list[float]  # wanted route lengths [m]
     tolerance: float  # [m] accepted |length - target|
     density: float  # background vehicles per vehicle lane-km
@@ -74,6 +75,7 @@ SUITES = [
         "town01_like.yaml",
         "town01_like",
         "evaluation suite on town01_like (CARLA Town01 analogue: Longest6 Town01 routes are 686-1130 m, mean ~900 m)",
+        carla_town="Town01",
         targets=[697, 790, 868, 935, 990, 1120],
         tolerance=6,
         density=20,
@@ -83,6 +85,7 @@ SUITES = [
         "town05_like.yaml",
         "town05_like",
         "evaluation suite on town05_like (CARLA Town05 analogue: Longest6 Town05 routes are 1018-2101 m, mean ~1445 m)",
+        carla_town="Town05",
         targets=[1032, 1200, 1330, 1465, 1560, 2083],
         tolerance=6,
         density=15,
@@ -94,6 +97,7 @@ SUITES = [
         "ci.yaml",
         "ci_town",
         "CI suite on ci_town: short routes past a signal and a stop sign with ped_crossing and lead_brake",
+        carla_town="Town01",  # single-lane two-way roads at 13.89 m/s, like town01_like; a result_parser map
         targets=[400, 440, 480],
         tolerance=60,
         density=0,
@@ -111,6 +115,7 @@ SUITES = [
         "train_town01_like.yaml",
         "town01_like",
         "training suite on town01_like (start/end pairs disjoint from the evaluation suite)",
+        carla_town="Town01",
         # town01_like's long blocks (larger kerb radii since junction radius 8 m) leave no
         # ~460 m path with 2 signals, a stop sign, both turns and 3 triggers: start at 520 m
         targets=_spread(520, 1180, 10),
@@ -124,6 +129,7 @@ SUITES = [
         "train_town02_like.yaml",
         "town02_like",
         "training suite on town02_like (small dense grid)",
+        carla_town="Town02",
         targets=_spread(450, 1180, 12),
         tolerance=25,
         density=20,
@@ -134,6 +140,7 @@ SUITES = [
         "train_town03_like.yaml",
         "town03_like",
         "training suite on town03_like (roundabout, curved and multi-lane roads)",
+        carla_town="Town03",
         targets=_spread(520, 1180, 12),
         tolerance=25,
         density=18,
@@ -144,6 +151,7 @@ SUITES = [
         "train_town05_like.yaml",
         "town05_like",
         "training suite on town05_like (start/end pairs disjoint from the evaluation suite)",
+        carla_town="Town05",
         targets=_spread(480, 1190, 10),
         tolerance=25,
         density=15,
@@ -383,6 +391,7 @@ def write_suite(spec: SuiteSpec) -> Path:
         f"#   Pedestrians: {spec.pedestrians} (walking the sidewalks and crossings).",
         f"name: {spec.file.removesuffix('.yaml')}",
         f"network: {spec.town}.net.xml",
+        f"carla_town: {spec.carla_town}",
         "step_length: 0.05",
         "plan_every: 2",
         f"traffic: {{vehicles: {vehicles}, pedestrians: {spec.pedestrians}}}",

@@ -56,7 +56,8 @@ def _net(suite: dict):
 @pytest.mark.parametrize("name", ALL_SUITES)
 def test_suite_routes_are_connected_paths(name):
     suite = _suite(name)
-    assert set(suite) <= {"name", "network", "step_length", "plan_every", "traffic", "routes"}
+    assert set(suite) <= {"name", "network", "step_length", "plan_every", "traffic", "routes", "carla_town",
+                          "route_length"}
     assert suite["step_length"] == 0.05 and suite["plan_every"] == 2
     net = _net(suite)
     for route in suite["routes"]:

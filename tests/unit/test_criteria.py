@@ -2,6 +2,8 @@
 
 Toy world (metres): lane E0_0 runs east along y = 0 from x = 0 to 100 into junction J1
 (internal lane :J1_0_0, x = 100..110), then E1_0 to x = 300. -E0_0 runs west along y = 3.2.
+N0_0 runs north along x = 105 from y = -100 into J1 at y = -5. J1 is a traffic light: E0_0's
+stop line (x = 100) is its link 0, N0_0's (y = -5) its link 1; lanes are 3.2 m wide.
 A sidewalk (not drivable) lies along y = -4.6, a 4 m square building "b1" at x 40..44,
 y -12..-8. The toy route follows E0_0, J1, E1_0 at 1 m spacing (x = 0..300 unless a test says).
 The ego box is 4.9 m x 2.1 m (front bumper 2.45 m ahead of its centre).
@@ -11,6 +13,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -51,9 +54,13 @@ def toy_map() -> StaticMap:
             _lane("E1_0", [(110.0, 0.0), (300.0, 0.0)]),
             _lane("-E0_0", [(100.0, 3.2), (0.0, 3.2)]),
             _lane("E0_s_0", [(0.0, -4.6), (100.0, -4.6)], drivable=False),
+            _lane("N0_0", [(105.0, -100.0), (105.0, -5.0)]),
         ),
         junctions=(junction,),
-        stop_lines=(StopLine("E0_0", np.array([100.0, 1.6]), np.array([100.0, -1.6]), "tls", "J1", (0,)),),
+        stop_lines=(
+            StopLine("E0_0", np.array([100.0, 1.6]), np.array([100.0, -1.6]), "tls", "J1", (0,)),
+            StopLine("N0_0", np.array([103.4, -5.0]), np.array([106.6, -5.0]), "tls", "J1", (1,)),
+        ),
         polygons=(StaticPolygon("b1", "building", square),),
         bounds=(0.0, -12.0, 300.0, 8.0),
     )
@@ -104,6 +111,7 @@ def snap(
     pedestrians: Boxes | None = None,
     obstacles: Boxes | None = None,
     sumo: tuple[tuple[str, str], ...] = (),
+    tls: dict[str, str] | None = None,
 ) -> Snapshot:
     return Snapshot(
         t=t,
@@ -113,6 +121,7 @@ def snap(
         vehicles=vehicles or Boxes.empty(),
         pedestrians=pedestrians or Boxes.empty(),
         obstacles=obstacles or Boxes.empty(),
+        tls_states=tls or {},
         sumo_collisions=sumo,
     )
 
@@ -287,61 +296,126 @@ def test_layout_polygon_not_remembered_by_id() -> None:
 
 
 # --- red lights ---------------------------------------------------------------------------
+# RunningRedLightTest: the tail segment runs from 0.8 * 2.45 = 1.96 m to 2.45 + 1 = 3.45 m behind the
+# ego centre, so on E0_0 it touches the stop line x = 100 while 101.96 <= x <= 103.45.
 
 
-def _cross(t: float, state: str, dist: float = 0.5, tls: str = "J1") -> list[Snapshot]:
-    """Last tick before the stop line, then the first tick inside the junction."""
-    return [
-        snap(t, 97.0, link=link(state, dist, tls=tls)),
-        snap(t + 0.05, 98.0, lane=":J1_0_0"),
-    ]
+def _east(t: float, x: float, tls: str, *, y: float = 0.0, speed: float = 5.0) -> Snapshot:
+    """The ego at x heading east on E0_0 (link ahead while the front is before the line), J1 showing ``tls``."""
+    front = x + 2.45
+    lane, lnk = ("E0_0", link(tls[0], 100.0 - front)) if front < 100.0 else (":J1_0_0", None)
+    return snap(t, x, y, speed=speed, lane=lane, link=lnk, tls={"J1": tls})
 
 
-def test_red_light_counted_when_entering_junction_on_red() -> None:
-    crit = run_j(_cross(0.0, "r"))
-    assert crit.events == [
-        InfractionEvent("red_light", 0.05, 100.0, 0.0, "J1", "traffic_light")
-    ]  # at the stop line's midpoint
+def _north(t: float, y: float, tls: str) -> Snapshot:
+    """The ego at y heading north on N0_0 into J1 (its link 1)."""
+    front = y + 2.45
+    lane, lnk = ("N0_0", LinkAhead("N0_0", ":J1_4_0", tls[1], "J1", -5.0 - front)) if front < -5.0 else (":J1_4_0", None)
+    return snap(t, 105.0, y, yaw=math.pi / 2, lane=lane, link=lnk, tls={"J1": tls})
 
 
-def test_yellow_not_red() -> None:
-    assert run_j(_cross(0.0, "y")).events == []
-    assert run_j(_cross(0.0, "G")).events == []
+def _pass_east(t0: float, states: Sequence[str], xs: Sequence[float] = (95.0, 97.0, 99.0, 101.0, 102.5, 104.0)) -> list[Snapshot]:
+    return [_east(t0 + 0.05 * k, x, st) for k, (x, st) in enumerate(zip(xs, states, strict=True))]
 
 
-def test_red_light_beyond_15m_not_counted() -> None:
-    assert run_j(_cross(0.0, "r", dist=15.5)).events == []
-    assert kinds(run_j(_cross(0.0, "R", dist=15.0))) == ["red_light"]
-
-
-def test_red_light_counted_once_per_signal() -> None:
-    ticks = _cross(0.0, "r") + _cross(1.0, "r") + _cross(2.0, "r", tls="J2") + _cross(3.0, "r")
+def test_red_light_counted_when_the_rear_crosses_the_line_on_red() -> None:
+    ticks = _pass_east(0.0, ["rr"] * 6)
+    crit = run_j(ticks[:4])
+    assert crit.events == []  # the front is over the line (x = 99, 101), the tail is not yet
     crit = run_j(ticks)
-    assert [e.actor_id for e in crit.events] == ["J1", "J2", "J1"]
+    assert crit.events == [
+        InfractionEvent("red_light", 0.2, 100.0, 0.0, "J1", "traffic_light")
+    ]  # at x = 102.5 (tail 99.05-100.54), located at the stop line's midpoint
 
 
-def test_waiting_at_red_then_entering_on_green_not_counted() -> None:
-    ticks = [snap(float(i), 97.0, speed=0.0, link=link("r", 0.5)) for i in range(5)]
-    ticks += [snap(5.0, 97.5, link=link("G", 0.0)), snap(5.05, 98.5, lane=":J1_0_0")]
+def test_light_turning_red_after_the_rear_crossed_is_not_counted() -> None:
+    # green while the rear crosses (x = 102.5), red once the ego is halfway across the junction
+    ticks = _pass_east(0.0, ["GG"] * 5 + ["rr"]) + [_east(0.3, 106.0, "rr"), _east(0.35, 108.0, "rr")]
     assert run_j(ticks).events == []
 
 
-def test_lane_change_before_signal_is_not_a_crossing() -> None:
-    crit = run_j(
-        [
-            snap(0.0, 90.0, link=link("r", 7.5)),
-            snap(0.05, 90.5, lane="E0_1", link=link("r", 7.0, lane="E0_1")),
-        ]
-    )
-    assert crit.events == []
+def test_light_turning_red_between_front_and_rear_crossing_is_counted() -> None:
+    # the front crossed on yellow (x = 99); the rear crosses on red (x = 102.5): the LB counts it
+    ticks = _pass_east(0.0, ["GG", "yy", "yy", "yy", "rr", "rr"])
+    assert kinds(run_j(ticks)) == ["red_light"]
 
 
-def test_lane_jump_to_next_edge_counts_once_the_stop_line_is_reached() -> None:
-    near = [snap(0.0, 97.0, link=link("r", 0.5)), snap(0.05, 98.0, lane="E1_0")]
-    assert kinds(run_j(near)) == ["red_light"]
-    # a swerve into the opposite edge 30 m before the line is no junction crossing
-    far = [snap(0.0, 67.0, link=link("r", 30.5)), snap(0.05, 68.0, 3.2, lane="-E0_0")]
-    assert run_j(far).events == []
+def test_yellow_is_not_red() -> None:
+    assert run_j(_pass_east(0.0, ["yy"] * 6)).events == []
+    assert run_j(_pass_east(0.0, ["GG"] * 6)).events == []
+
+
+def test_two_approaches_of_one_junction_are_both_counted() -> None:
+    first = _pass_east(0.0, ["rr"] * 6)
+    second = [_north(1.0 + 0.05 * k, y, "rr") for k, y in enumerate((-9.0, -7.0, -5.0, -3.5, -2.0, -0.5))]
+    crit = run_j(first + second)
+    assert [(e.kind, e.actor_id, e.x, e.y) for e in crit.events] == [
+        ("red_light", "J1", 100.0, 0.0),
+        ("red_light", "J1", 105.0, -5.0),  # link 1: another light of the same tls
+    ]
+
+
+def test_creeping_over_the_line_on_red_counts_once() -> None:
+    xs = np.arange(99.0, 105.0, 0.05)  # 0.05 m per tick: 30 ticks with the tail on the line
+    ticks = [_east(0.05 * k, float(x), "rr", speed=1.0) for k, x in enumerate(xs)]
+    crit = run_j(ticks)
+    assert kinds(crit) == ["red_light"]
+    assert 101.96 - 1e-9 <= xs[int(round(crit.events[0].t / 0.05))] <= 103.45
+
+
+def test_same_light_counts_once_until_another_is_run() -> None:
+    north = [_north(2.0 + 0.05 * k, y, "rr") for k, y in enumerate((-9.0, -7.0, -5.0, -3.5, -2.0, -0.5))]
+    ticks = _pass_east(0.0, ["rr"] * 6) + _pass_east(1.0, ["rr"] * 6) + north + _pass_east(3.0, ["rr"] * 6)
+    crit = run(ticks, start=90.0)
+    assert [(round(e.t, 6), e.y) for e in crit.events] == [(0.2, 0.0), (2.2, -5.0), (3.2, 0.0)]
+
+
+def test_waiting_at_red_then_crossing_on_green_not_counted() -> None:
+    ticks = [_east(float(i), 97.0, "rr", speed=0.0) for i in range(5)]
+    ticks += [_east(5.0 + 0.05 * k, x, "GG") for k, x in enumerate((98.0, 100.0, 102.0, 103.0, 104.0))]
+    assert run_j(ticks).events == []
+
+
+def test_tail_beyond_0p4_lane_widths_of_the_centre_misses_the_line() -> None:
+    # 1.4 m left of the lane centre: the tail is still on the lane (< 1.6 m) but outside the line
+    # (0.4 * 3.2 = 1.28 m); leaderboard-2.0's line is 0.6 * 3.2 = 1.92 m long each side
+    ticks = [_east(0.05 * k, x, "rr", y=1.4) for k, x in enumerate((97.0, 99.0, 101.0, 102.5, 104.0))]
+    assert run_j(ticks).events == []
+    crit = Criteria(toy_route(start=90.0), MAP, C.rules_for("leaderboard-2.0"))
+    for s_ in ticks:
+        crit.update(s_)
+    assert kinds(crit) == ["red_light"]
+
+
+def test_driving_backwards_over_the_line_is_not_running_it() -> None:
+    ticks = [snap(0.05 * k, x, yaw=math.pi, lane=":J1_0_0", tls={"J1": "rr"}) for k, x in enumerate((104.0, 102.5, 101.0))]
+    assert run_j(ticks).events == []
+
+
+def test_the_lanes_own_link_is_matched_from_link_ahead() -> None:
+    # one lane, two signalized links: 0 (say a left turn) and 2 (straight), state string "rGG"
+    two = replace(MAP, stop_lines=(StopLine("E0_0", np.array([100.0, 1.6]), np.array([100.0, -1.6]), "tls", "J1",
+                                            (0, 2)),))
+
+    def crossing(link_state: str) -> list[InfractionEvent]:
+        crit = Criteria(toy_route(start=90.0), two)
+        for k, x in enumerate((95.0, 97.0, 99.0, 101.0, 102.5, 104.0)):
+            front = x + 2.45
+            lnk = link(link_state, 100.0 - front) if front < 100.0 else None
+            crit.update(snap(0.05 * k, x, lane="E0_0" if lnk else ":J1_0_0", link=lnk, tls={"J1": "rGG"}))
+        return crit.events
+
+    assert kinds_of(crossing("r")) == ["red_light"]  # the ego's link is 0: red
+    assert crossing("G") == []  # the ego's link is 2: green
+
+
+def test_no_signal_states_no_red_light() -> None:
+    ticks = [replace(s_, tls_states={}) for s_ in _pass_east(0.0, ["rr"] * 6)]
+    assert run_j(ticks).events == []
+
+
+def kinds_of(events: Sequence[InfractionEvent]) -> list[str]:
+    return [e.kind for e in events]
 
 
 # --- stop signs ---------------------------------------------------------------------------
@@ -524,7 +598,7 @@ def test_timeout_limit_is_int_of_0p8_per_m_plus_5() -> None:
     assert route_time_limit(301.3) == 246.0  # int(246.04)
     assert toy_route().time_limit_s == 245.0
     crit = run([snap(245.0, 5.0)])
-    assert crit.termination is None  # SPEC: t > limit (the LB's Timeout fires at >=)
+    assert crit.termination is None  # t > limit, as the LB's Timeout (SR 0.9.10 timer.py: greaterThan)
     crit.update(snap(245.05, 5.0))
     assert crit.termination == "route_timeout" and kinds(crit) == ["route_timeout"]
 
@@ -569,6 +643,10 @@ def test_infraction_kinds_are_the_leaderboard_nine() -> None:
 def test_leaderboard_constants() -> None:
     assert (CO.COLLISION_MIN_AREA_M, CO.COLLISION_MAX_AREA_M, CO.COLLISION_MAX_ID_TIME_S) == (3, 5, 5)
     assert (SG.RED_LIGHT_DISTANCE_M, SG.STOP_PROXIMITY_M, SG.STOP_SPEED_MPS) == (15, 4, 0.1)
+    # SR 0.9.10 atomic_criteria.py RunningRedLightTest.update: tail from -0.8 * extent.x to -(extent.x + 1),
+    # stop line 0.4 * lane_width either side (SR leaderboard-2.0: 0.6)
+    assert (SG.TAIL_CLOSE_HALF_LENGTHS, SG.TAIL_FAR_BEYOND_M) == (0.8, 1.0)
+    assert (SG.STOP_LINE_HALF_WIDTH_LB10, SG.STOP_LINE_HALF_WIDTH_LB20) == (0.4, 0.6)
     assert (RP.OUTSIDE_ALLOWED_M, RP.WRONG_WAY_MIN_DEG, RP.OUTSIDE_WINDOW) == (1.3, 120, 3)
     assert (RP.COMPLETION_WINDOW, RP.COMPLETION_DISTANCE_M, RP.COMPLETION_PERCENT) == (2, 10, 99)
     assert (RP.IN_ROUTE_WINDOW, RP.ROUTE_DEVIATION_M, RP.ROUTE_UNSAFE_M) == (5, 30, 15)

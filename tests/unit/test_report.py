@@ -10,7 +10,7 @@ import re
 import signal
 import sys
 import xml.etree.ElementTree as ET
-from dataclasses import replace
+from dataclasses import astuple, fields, replace
 from pathlib import Path
 
 import numpy as np
@@ -19,6 +19,8 @@ import pytest
 from harness.metrics.statuses import STATUS_COMPLETED, STATUS_DEVIATED
 from harness.records import InfractionEvent
 from harness.report.leaderboard import (
+    LB20_INFRACTION_KEYS,
+    LB20_LABELS,
     LEADERBOARD_INFRACTION_KEYS,
     LEADERBOARD_LABELS,
     build_simulation_results,
@@ -84,17 +86,35 @@ def make_row(**kw: object) -> RouteRow:
         sumo_version="1.28.0",
         config_hash="abc123",
         route_index=0,
+        carla_town="Town05",
+        route_length_dense_m=1000.0,
+        min_speed=100.0,
+        success=1.0,
+        efficiency=98.5,
+        smoothness=0.75,
     )
     base.update(kw)
     return RouteRow(**base)  # type: ignore[arg-type]
 
 
+def same_row(a: RouteRow, b: RouteRow) -> bool:
+    """Field-wise equality with NaN == NaN (dataclass ``==`` says nan != nan)."""
+    return all(x == y or (isinstance(x, float) and isinstance(y, float) and math.isnan(x) and math.isnan(y))
+               for x, y in zip(astuple(a), astuple(b), strict=True))
+
+
 # ---------------------------------------------------------------- columns
 
 
-def test_route_columns_are_specs_in_order_plus_route_index() -> None:
+NEW_ROUTE_COLUMNS = (
+    "route_index", "reason", "carla_town", "route_length_dense_m", "min_speed", "min_speed_infractions",
+    "scenario_timeouts", "success", "efficiency", "smoothness",
+)
+
+
+def test_route_columns_are_specs_in_order_then_ours() -> None:
     assert list(ROUTE_COLUMNS) == SPEC_ROUTE_COLUMNS
-    assert ROUTE_CSV_HEADER == (*ROUTE_COLUMNS, "route_index")
+    assert ROUTE_CSV_HEADER == (*ROUTE_COLUMNS, *NEW_ROUTE_COLUMNS)  # ours only after SPEC's
     assert list(INFRACTION_COLUMNS) == "route_id seed kind t x y actor_id actor_type penalty".split()
 
 
@@ -128,7 +148,7 @@ def test_round_trip_append_read(tmp_path: Path) -> None:
     for r in rows:
         append_route_row(path, r)
     back = read_route_rows(path)
-    assert back[0] == rows[0]
+    assert back[0] == rows[0]  # no NaN in it: plain dataclass equality
     assert back[1].route_id == 'odd, "quoted" id'
     assert back[1].DS == 0.1 + 0.2
     assert back[1].status == "Failed - Agent crashed: line1 line2"  # one line per row
@@ -174,7 +194,19 @@ def test_file_without_route_index_reads_minus_one(tmp_path: Path) -> None:
         ",".join(ROUTE_COLUMNS) + "\n" + ",".join(repr(v) if isinstance(v, float) else str(v) for v in values) + "\n"
     )
     (back,) = read_route_rows(path)
-    assert back == replace(row, route_index=-1)
+    defaults = {f.name: f.default for f in fields(RouteRow) if f.name in NEW_ROUTE_COLUMNS[1:]}
+    assert same_row(back, replace(row, route_index=-1, **defaults))
+    assert back.reason == "" and math.isnan(back.success) and back.min_speed_infractions == 0
+
+
+def test_file_with_route_index_but_not_the_newer_columns_reads_defaults(tmp_path: Path) -> None:
+    path = tmp_path / "old_routes.csv"
+    row = make_row(route_index=4)
+    cols = (*ROUTE_COLUMNS, "route_index")
+    values = [getattr(row, c) for c in cols]
+    path.write_text(",".join(cols) + "\n" + ",".join(repr(v) if isinstance(v, float) else str(v) for v in values) + "\n")
+    (back,) = read_route_rows(path)
+    assert back.route_index == 4 and back.carla_town == "" and math.isnan(back.smoothness)
 
 
 def _append_many(path: str, worker: int, n: int) -> None:
@@ -452,3 +484,84 @@ def test_routes_xml_layout(tmp_path: Path) -> None:
     wps = [w.attrib for w in routes[0].iter("waypoint")]
     assert wps == [{"x": "0.0", "y": "0.0", "z": "0.0"}, {"x": "10.0", "y": "-2.0", "z": "0.0"}]
     assert path.read_bytes().startswith(b"<?xml")
+
+
+# ---------------------------------------------------------------- dialects, statuses, reasons
+
+
+def test_json_keeps_our_reason_apart_and_names_the_town() -> None:
+    rows = [make_row(route_id="A", route_index=0),
+            make_row(route_id="B", route_index=1, status="Failed - Agent crashed", termination="", RC=30.0,
+                     reason="planner invalid plan: plan waypoints contain NaN")]
+    data = build_simulation_results(rows, {}, "town05_like")
+    recs = data["_checkpoint"]["records"]
+    assert recs[1]["status"] == "Failed - Agent crashed"
+    assert recs[1]["meta"]["reason"] == "planner invalid plan: plan waypoints contain NaN"
+    assert recs[0]["meta"]["town"] == "Town05" and data["harness"]["carla_town"] == "Town05"
+    assert data["entry_status"] == "Finished with agent errors" and data["eligible"] is True
+
+
+def test_json_maps_old_statuses_with_our_words_to_the_leaderboards() -> None:
+    rows = [make_row(route_id="A", route_index=0, status="Failed - planner exception: RuntimeError: x", termination=""),
+            make_row(route_id="B", route_index=1, status="Failed - simulation error: TraCIException: y", termination="")]
+    recs = build_simulation_results(rows, {}, "s")["_checkpoint"]["records"]
+    assert [r["status"] for r in recs] == ["Failed - Agent crashed", "Failed - Simulation crashed"]
+
+
+def test_a_simulation_crash_makes_the_entry_crashed() -> None:
+    rows = [make_row(route_id="A", route_index=0),
+            make_row(route_id="B", route_index=1, status="Failed - Simulation crashed", termination="", RC=0.0,
+                     reason="worker died (exit code -9)")]
+    data = build_simulation_results(rows, {}, "s")
+    assert (data["entry_status"], data["eligible"]) == ("Crashed", False)  # leaderboard_evaluator.py:358
+
+
+def lb20_rows() -> list[RouteRow]:
+    rows = [replace(r, scoring="leaderboard-2.0") for r in hand_rows() if r.policy == "futurex"]
+    return rows
+
+
+def test_leaderboard_2_0_layout_by_hand() -> None:
+    """hand_rows as leaderboard-2.0: km 3.5; DS 60, 40, 80, 20 -> mean 50, sample std sqrt(2000 / 3) = 25.820."""
+    data = build_simulation_results(lb20_rows(), hand_infractions(), "s")
+    recs = data["_checkpoint"]["records"]
+    assert [(r["route_id"], r["index"]) for r in recs] == [
+        ("RouteScenario_0_rep0", 0), ("RouteScenario_0_rep1", 1), ("RouteScenario_1_rep0", 2), ("RouteScenario_1_rep1", 3)
+    ]  # route-major (RouteIndexer: i * repetitions + rep), _rep as leaderboard_evaluator.py:258
+    assert list(recs[0]["infractions"]) == list(LB20_INFRACTION_KEYS)
+    assert recs[0]["num_infractions"] == 2  # a vehicle collision and the off-lane event
+    assert data["labels"] == list(LB20_LABELS) and len(data["values"]) == 15
+    g = data["_checkpoint"]["global_record"]
+    assert g["scores_mean"] == {"score_composed": 50.0, "score_route": 68.75, "score_penalty": 0.75}
+    assert g["scores_std_dev"]["score_composed"] == 25.82
+    assert g["infractions"]["collisions_vehicle"] == round(1 / 3.5, 3)  # pooled per km
+    assert g["infractions"]["outside_route_lanes"] == 0.05  # km outside (20 m + 30 m), not divided
+    assert g["infractions"]["min_speed_infractions"] == 0.0
+    assert g["status"] == "Failed" and len(g["meta"]["exceptions"]) == 2
+    assert g["meta"]["total_length"] == 6000.0
+    assert data["values"][0] == "50.0" and data["values"][8] == "0.05"  # str(), not '{:.3f}'
+    assert (data["entry_status"], data["eligible"]) == ("Finished", True)
+    assert build_simulation_results(lb20_rows(), {}, "s", total_routes=5)["entry_status"] == "Invalid"
+
+
+def test_leaderboard_2_0_min_speed_and_scenario_timeout_messages() -> None:
+    row = make_row(route_id="A", route_index=0, scoring="leaderboard-2.0", status="Completed",
+                   min_speed_infractions=1, scenario_timeouts=1)
+    evs = group_infractions([
+        InfractionRow("A", 0, "min_speed_infractions", 9.0, 1.0, 2.0, "", "route", 0.8485, 49.5),
+        InfractionRow("A", 0, "scenario_timeouts", 250.0, 1.0, 2.0, "parked_obstacle@300", "scenario", 0.7),
+    ])
+    rec = build_simulation_results([row], evs, "s")["_checkpoint"]["records"][0]
+    assert rec["infractions"]["min_speed_infractions"] == ["Average speed is 49.5% of the surrounding traffic's one"]
+    assert rec["infractions"]["scenario_timeouts"] == ["Agent timed out a scenario"]
+    assert rec["infractions"]["yield_emergency_vehicle_infractions"] == []
+    perfect = make_row(route_id="A", route_index=0, scoring="leaderboard-2.0", status="Perfect")
+    data = build_simulation_results([perfect], {}, "s")
+    assert data["_checkpoint"]["records"][0]["status"] == "Perfect"
+    assert data["_checkpoint"]["global_record"]["status"] == "Perfect"
+
+
+def test_routes_xml_writes_the_carla_town(tmp_path: Path) -> None:
+    path = tmp_path / "routes.xml"
+    write_routes_xml(path, "town01_like", [(0, [(0.0, 0.0)])], town="Town01")
+    assert [r.attrib["town"] for r in ET.parse(path).getroot().iter("route")] == ["Town01"]

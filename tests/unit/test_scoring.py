@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from harness.metrics import scoring as S
-from harness.metrics.criteria import INFRACTION_KINDS, evaluate
+from harness.metrics.criteria import ALL_INFRACTION_KINDS, INFRACTION_KINDS, evaluate
 from harness.metrics.scoring import (
     PROFILES,
     RouteScore,
@@ -96,7 +96,10 @@ def test_route_ending_infractions_are_not_penalised() -> None:
 
 def test_counts_cover_every_kind() -> None:
     score = score_route([], 100.0, 0.0, 100.0, 100.0, L6)
-    assert tuple(score.counts) == INFRACTION_KINDS and not any(score.counts.values())
+    assert tuple(score.counts) == ALL_INFRACTION_KINDS and not any(score.counts.values())
+    assert ALL_INFRACTION_KINDS == INFRACTION_KINDS + (
+        "min_speed_infractions", "yield_emergency_vehicle_infractions", "scenario_timeouts"
+    )  # leaderboard-2.0 statistics_manager.py PENALTY_NAME_DICT adds these three
 
 
 def test_km_driven_is_length_times_rc() -> None:
@@ -181,3 +184,58 @@ def test_score_criteria_uses_the_outside_lanes_denominator() -> None:
     assert score.rc == pytest.approx(100.0 * 20.0 / 300.0)
     assert score.km_driven == pytest.approx(0.3 * 20.0 / 300.0)
     assert score.counts["outside_route_lanes"] == 1
+
+
+# ---------------------------------------------------------------- leaderboard-2.0 / 2.1
+
+LB20 = PROFILES["leaderboard-2.0"]
+LB21 = PROFILES["leaderboard-2.1"]
+
+
+def test_leaderboard_2x_constants() -> None:
+    # leaderboard-2.0 leaderboard/utils/statistics_manager.py PENALTY_VALUE_DICT / PENALTY_PERC_DICT (:21-37)
+    assert (LB20.collision_pedestrian, LB20.collision_vehicle, LB20.collision_layout) == (0.5, 0.6, 0.65)
+    assert (LB20.red_light, LB20.stop_infraction, LB20.scenario_timeout, LB20.yield_emergency) == (0.7, 0.8, 0.7, 0.7)
+    assert S.PENALTY_MIN_SPEED_LB20 == 0.7 and S.ROUND_DIGITS_SCORE_LB2X == 6
+    # leaderboard-2.1 statistics_manager.py PENALTY_VALUE_DICT (:21-31): weights
+    assert (LB21.collision_pedestrian, LB21.collision_vehicle, LB21.collision_layout) == (1.0, 0.7, 0.6)
+    assert (LB21.red_light, LB21.stop_infraction, LB21.scenario_timeout, LB21.yield_emergency) == (0.4, 0.25, 0.4, 0.4)
+    assert LB21.min_speed == 0.4 and LB21.combine == "inverse-sum"
+
+
+def test_leaderboard_2_0_product_by_hand() -> None:
+    # ped 0.5 x veh 0.6 x stop 0.8 x scenario timeout 0.7 x min speed (1 - 0.3 x (1 - 0.9)) = 0.97
+    #   = 0.16296; x (1 - 10 / 200) outside = 0.154812; DS = 80 x 0.154812 = 12.38496
+    events = [ev("collisions_pedestrian"), ev("collisions_vehicle"), ev("stop_infraction"), ev("scenario_timeouts"),
+              ev("min_speed_infractions", 90.0)]
+    score = score_route(events, 80.0, 10.0, 200.0, 500.0, LB20)
+    assert score.is_ == pytest.approx(0.154812, abs=1e-9)
+    assert score.ds == pytest.approx(12.38496, abs=1e-9)
+    assert score.counts["scenario_timeouts"] == 1 and score.counts["min_speed_infractions"] == 1
+
+
+def test_leaderboard_2_1_inverse_sum_by_hand() -> None:
+    # w = 1.0 (ped) + 0.7 (veh) + 0.25 (stop) + 0.4 (red) + 0.4 x (1 - 0.75) (min speed) = 2.45
+    # IS = (1 - 10 / 200) / (1 + 2.45) = 0.95 / 3.45 = 0.275362...; rounded to 6 digits
+    events = [ev("collisions_pedestrian"), ev("collisions_vehicle"), ev("stop_infraction"), ev("red_light"),
+              ev("min_speed_infractions", 75.0)]
+    score = score_route(events, 100.0, 10.0, 200.0, 500.0, LB21)
+    assert score.is_ == round(0.95 / 3.45, 6)
+    assert score.ds == round(100.0 * round(0.95 / 3.45, 6), 6)
+    assert LB21.event_penalty(ev("red_light")) == 0.4  # infractions.csv: the weight
+    assert LB21.event_penalty(ev("route_dev")) == 0.0
+    assert LB20.event_penalty(ev("min_speed_infractions", 50.0)) == pytest.approx(0.85)
+
+
+def test_leaderboard_1_0_scores_unchanged_by_the_2x_kinds() -> None:
+    # the 2.x kinds are neutral in the 1.0 profiles, and the product keeps its per-kind order (bit-identical)
+    events = [ev("collisions_vehicle"), ev("collisions_vehicle"), ev("red_light")]
+    assert score_route(events, 90.0, 0.0, 1.0, 1.0, L6).is_ == 0.6**2 * 0.7
+    assert score_route(events + [ev("scenario_timeouts")], 90.0, 0.0, 1.0, 1.0, LB10).is_ == 0.6**2 * 0.7
+
+
+def test_inverse_sum_profiles_reject_negative_weights() -> None:
+    with pytest.raises(ValueError, match="weight"):
+        ScoringProfile("bad", red_light=-0.1, combine="inverse-sum")
+    with pytest.raises(ValueError, match="combine"):
+        ScoringProfile("bad", combine="max")
