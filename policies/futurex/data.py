@@ -9,10 +9,17 @@ gives one sample when frames f−2 … f+T exist:
 Augmentation against covariate shift: a second copy of each frame's input rendered from a
 laterally shifted / rotated ego pose, with its labels and target point re-expressed in that
 shifted frame (the expert's future stays where it was, so the label steers back to it).
+
+The rendered frames of one root are cached beside its episodes (``root_cache``) in a file named by
+``cache_key``: a digest of everything the rendering and the labels depend on (the episodes' bytes, the
+networks they render on, BEV_VERSION and the BEV spec, the horizon, the augmentation and its seed, and
+CACHE_FORMAT), which the cache also stores and which is checked before a cache is reused.
 """
 
 from __future__ import annotations
 
+import hashlib
+import json
 import math
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, replace
@@ -25,7 +32,7 @@ from harness.geometry import world_to_ego, wrap_angle
 from harness.records import EgoState, Snapshot
 from harness.route import Route
 from harness.run.episode_io import load_episode, load_extra, load_meta
-from harness.sense.bev import CHANNELS, BevRenderer, BevSpec
+from harness.sense.bev import BEV_VERSION, CHANNELS, BevRenderer, BevSpec
 from harness.sense.observation import RouteTracker
 from harness.suite import load_suite
 from harness.sumo.netmap import load_static_map
@@ -35,6 +42,7 @@ STANDING_SPEED_MPS = 0.1  # [m/s] "standing" for thin_standing
 STANDING_PROGRESS_M = 0.5  # [m] ... and moving less than this over the label horizon
 AUG_LATERAL_M = 1.0  # [m] max lateral shift of the augmented copy
 AUG_YAW_RAD = math.radians(10.0)  # [rad] max rotation of the augmented copy
+CACHE_FORMAT = 2  # the dataset cache's arrays and label conventions; bump and every cache is rebuilt
 
 
 @dataclass(frozen=True)
@@ -219,3 +227,86 @@ def unpack_bev(packed: np.ndarray, channels: int) -> np.ndarray:
     """uint8 [..., ceil(C/8), H, W] bit-packed -> uint8 [..., C, H, W] in {0, 255}."""
     axis = packed.ndim - 3
     return (np.unpackbits(packed, axis=axis, count=channels) * 255).astype(np.uint8)
+
+
+# ---------------------------------------------------------------- the rendered dataset cache
+
+
+class CacheKeyError(ValueError):
+    """A dataset cache file that was written under another key than the one asked for."""
+
+
+def _file_digest(path: Path) -> str:
+    return hashlib.sha256(Path(path).read_bytes()).hexdigest()
+
+
+def _network_digests(suite_path: str) -> list[str]:
+    """Digests of the network and polygon files a suite renders from ("missing: ..." where one is absent)."""
+    try:
+        suite = load_suite(suite_path)
+    except (OSError, ValueError) as exc:  # collected elsewhere: the path alone keys it
+        return [f"unloadable: {type(exc).__name__}"]
+    files = [Path(suite.network)] + ([Path(suite.poly)] if suite.poly else [])
+    return [_file_digest(f) if f.is_file() else f"missing: {f}" for f in files]
+
+
+def cache_key(episodes: Sequence[Path], horizon: int, seed: int, augment: bool = True) -> str:
+    """12 hex digits naming everything the rendered cache of ``episodes`` (in this order) depends on.
+
+    The episodes' bytes (a re-collected episode changes it, also at the same size), the networks their
+    suites render on, BEV_VERSION and BevSpec's manifest, the label horizon T, the augmentation (on,
+    its bounds, its seed), the history frames and CACHE_FORMAT.
+    """
+    recipe = {"format": CACHE_FORMAT, "bev_version": BEV_VERSION, "bev": BevSpec().manifest(),
+              "horizon": int(horizon), "seed": int(seed), "augment": bool(augment), "history_frames": HISTORY_FRAMES,
+              "aug_lateral_m": AUG_LATERAL_M, "aug_yaw_rad": AUG_YAW_RAD}
+    networks: dict[str, list[str]] = {}
+    items = []
+    for p in map(Path, episodes):
+        suite_path = str(load_meta(p).get("suite_path", ""))
+        if suite_path not in networks:
+            networks[suite_path] = _network_digests(suite_path)
+        items.append((f"{p.parent.name}/{p.name}", _file_digest(p), suite_path))
+    text = json.dumps({"recipe": recipe, "networks": networks, "episodes": items}, sort_keys=True)
+    return hashlib.sha256(text.encode()).hexdigest()[:12]
+
+
+def cache_file(root: Path, key: str) -> Path:
+    """Where the cache of ``root``'s episodes under ``key`` lives (beside them)."""
+    return Path(root) / f"dataset_{key}.npz"
+
+
+def save_cache(path: Path, data: DatasetArrays, key: str) -> None:
+    """Write ``data`` (with its augmented copy) and its key to ``path`` atomically (.npz, no pickle)."""
+    assert data.aug is not None and data.labels_aug is not None and data.label_ok is not None
+    tmp = path.with_name(path.name + ".tmp.npz")
+    np.savez(tmp, bev=data.clean.bev, speed=data.clean.speed, tp=data.clean.target_point, cmd=data.clean.command,
+             bev_a=data.aug.bev, tp_a=data.aug.target_point, lab=data.labels_clean, lab_a=data.labels_aug,
+             valid=data.valid, episode=data.episode, route_key=np.array(data.route_key), channels=data.channels,
+             label_ok=data.label_ok, cache_key=np.array(key))
+    tmp.replace(path)
+
+
+def check_cache(path: Path, key: str) -> None:
+    """Raise CacheKeyError unless the cache at ``path`` was written under ``key``."""
+    with np.load(path, allow_pickle=False) as f:
+        stored = str(f["cache_key"]) if "cache_key" in f.files else None
+    if stored != key:
+        raise CacheKeyError(f"{path}: dataset cache written under key {stored!r}, this data and configuration "
+                            f"need {key!r}; delete the file to re-render it")
+
+
+def root_cache(root: Path, horizon: int, seed: int, progress: bool = True) -> tuple[Path, DatasetArrays | None]:
+    """One root's cache file (rendered once per key, beside its episodes), and the freshly rendered
+    dataset when it had to be built (else None: read it with ``policies.futurex.train.load_caches``)."""
+    paths = [p for p in sorted(Path(root).glob("*/*.npz")) if usable_episode(load_meta(p))]
+    if not paths:
+        raise FileNotFoundError(f"no collected episodes under {root}: run `futurex-sumo collect` first")
+    key = cache_key(paths, horizon, seed)
+    cache = cache_file(root, key)
+    if cache.is_file():
+        check_cache(cache, key)
+        return cache, None
+    data = build_arrays(DataConfig(Path(root), horizon=horizon, augment=True, seed=seed), paths, progress)
+    save_cache(cache, data, key)
+    return cache, data

@@ -8,7 +8,6 @@ from __future__ import annotations
 
 import csv
 import dataclasses
-import hashlib
 import sys
 import time
 from dataclasses import dataclass, field
@@ -19,16 +18,13 @@ import numpy as np
 import torch
 import yaml
 
-from harness.run.episode_io import load_meta
 from policies.futurex.data import (
-    DataConfig,
     DatasetArrays,
     FrameInputs,
-    build_arrays,
+    root_cache,
     split_by_route,
     thin_standing,
     unpack_bev,
-    usable_episode,
     valid_frames,
 )
 from policies.futurex.losses import futurex_loss, ltf_loss, traj_l1
@@ -93,22 +89,9 @@ _CACHE_FRAME_KEYS = ("bev", "speed", "tp", "cmd", "bev_a", "tp_a", "lab", "lab_a
 
 
 def _root_cache(root: Path, cfg: TrainConfig) -> tuple[Path, DatasetArrays | None]:
-    """One root's cache file (rendered once per set of episodes, beside them), and the freshly
-    rendered dataset when it had to be built (else None)."""
-    paths = [p for p in sorted(root.glob("*/*.npz")) if usable_episode(load_meta(p))]
-    if not paths:
-        raise FileNotFoundError(f"no collected episodes under {root}: run `futurex-sumo collect` first")
-    key = hashlib.sha256("\n".join(f"{p}:{p.stat().st_size}" for p in paths).encode()).hexdigest()[:12]
-    cache = root / f"dataset_{key}.npz"
-    if cache.is_file():
-        return cache, None
-    data = build_arrays(DataConfig(root, horizon=int(cfg.model.get("horizon", 8)), augment=True, seed=cfg.seed), paths)
-    assert data.aug is not None and data.labels_aug is not None and data.label_ok is not None
-    np.savez(cache, bev=data.clean.bev, speed=data.clean.speed, tp=data.clean.target_point, cmd=data.clean.command,
-             bev_a=data.aug.bev, tp_a=data.aug.target_point, lab=data.labels_clean, lab_a=data.labels_aug,
-             valid=data.valid, episode=data.episode, route_key=np.array(data.route_key), channels=data.channels,
-             label_ok=data.label_ok)
-    return cache, data
+    """One root's cache file (policies.futurex.data.root_cache: keyed on the episodes, the BEV version and
+    spec, the horizon and the augmentation), and the freshly rendered dataset when it had to be built."""
+    return root_cache(root, int(cfg.model.get("horizon", 8)), cfg.seed)
 
 
 def load_caches(caches: list[Path], horizon: int) -> DatasetArrays:

@@ -17,7 +17,6 @@ import pytest
 import yaml
 
 from harness.commands.run import RunRequest, run_suite
-from harness.metrics.scoring import PENALTY_COLLISION_VEHICLE, PENALTY_STOP, PENALTY_TRAFFIC_LIGHT, PROFILES
 from harness.report.rows import read_infractions, read_route_rows
 from harness.run.jobs import JobResult, RouteJob, execute_job
 from harness.suite import load_suite
@@ -52,15 +51,25 @@ def run(suite: Path, route_id: str, policy: str, *, seed: int = 0, scoring: str 
     return execute_job(job, world_factory=world_factory)
 
 
+# IS factor per counted event, written out from the leaderboard's statistics_manager.py (not read from
+# harness.metrics.scoring): collisions 0.50 / 0.60 / 0.65, red light 0.70, stop sign 0.80 under
+# leaderboard-1.0 and 1.0 under TransFuser's Longest6 (statistics_manager_local.py); a route deviation,
+# timeout or block ends the route without a factor.
+LB10_FACTOR = {"collisions_pedestrian": 0.50, "collisions_vehicle": 0.60, "collisions_layout": 0.65,
+               "red_light": 0.70, "stop_infraction": 0.80, "route_dev": 1.0, "route_timeout": 1.0,
+               "vehicle_blocked": 1.0}
+HAND_FACTOR = {"leaderboard-1.0": LB10_FACTOR, "longest6": LB10_FACTOR | {"stop_infraction": 1.0}}
+
+
 def assert_score_consistent(res: JobResult, scoring: str = "longest6") -> None:
-    """DS = RC × IS; IS = Π penalties of the counted events (× the outside factor, 1 when 0 m);
-    every count column = the number of its events."""
+    """DS = RC × IS; IS = Π of the hand-written leaderboard factor of each counted event (no metres
+    outside the lanes in these tests); every count column = the number of its events."""
     row = res.row
     assert row.DS == pytest.approx(row.RC * row.IS, abs=1e-9)
     assert row.outside_route_lanes_m == 0.0, f"unexpected metres outside the route lanes: {row}"
-    penalties = PROFILES[scoring].penalties()
-    assert res.penalties == [penalties.get(e.kind, 1.0) for e in res.events]
-    assert row.IS == pytest.approx(math.prod(res.penalties), abs=1e-12)
+    factors = [HAND_FACTOR[scoring][e.kind] for e in res.events]  # KeyError: an event kind this table lacks
+    assert res.penalties == pytest.approx(factors, abs=1e-12)
+    assert row.IS == pytest.approx(math.prod(factors), abs=1e-12)
     for kind in COUNT_COLUMNS:
         assert getattr(row, kind) == sum(e.kind == kind for e in res.events), kind
 
@@ -90,7 +99,7 @@ def test_autopilot_completes_route_with_high_ds(suites, tmp_path: Path) -> None:
     assert row.DS >= 95.0, (row, infractions)
     assert row.DS == pytest.approx(row.RC * row.IS, abs=1e-9)
     assert row.outside_route_lanes_m == 0.0, "the autopilot drove outside its lanes (IS would get a factor)"
-    assert row.IS == pytest.approx(math.prod(i.penalty for i in infractions), abs=1e-12)
+    assert row.IS == pytest.approx(math.prod(HAND_FACTOR["longest6"][i.kind] for i in infractions), abs=1e-12)
     for kind in COUNT_COLUMNS:
         assert getattr(row, kind) == sum(i.kind == kind for i in infractions), kind
     suite = load_suite(suites.grid)
@@ -113,7 +122,7 @@ def test_red_light_runner_gets_exactly_one_red_light(suites) -> None:
     assert math.hypot(event.x - 100.0, event.y - 0.0) < 15.0, "event at C's stop line"
     assert row.status == "Completed", describe(res)
     assert row.collisions_vehicle == row.collisions_pedestrian == row.collisions_layout == 0
-    assert row.IS == pytest.approx(PENALTY_TRAFFIC_LIGHT)
+    assert row.IS == pytest.approx(0.70), "one red light (LB)"
     assert_score_consistent(res)
 
 
@@ -187,7 +196,7 @@ def test_ramming_a_stopped_car_counts_one_vehicle_collision(suites) -> None:
     assert row.collisions_vehicle == 1
     assert row.collisions_layout == 0 and row.collisions_pedestrian == 0
     assert row.status == "Completed", describe(res)
-    assert row.IS == pytest.approx(PENALTY_COLLISION_VEHICLE)
+    assert row.IS == pytest.approx(0.60), "one vehicle collision (LB)"
     assert_score_consistent(res)
 
 
@@ -207,7 +216,7 @@ def test_stop_sign_runner_gets_stop_infraction(suites) -> None:
     assert res.row.stop_infraction == 1, describe(res)
     assert res.row.red_light == 0
     assert res.row.status == "Completed", describe(res)
-    assert res.row.IS == pytest.approx(PENALTY_STOP), "leaderboard-1.0 penalises a stop infraction"
+    assert res.row.IS == pytest.approx(0.80), "leaderboard-1.0 penalises a stop infraction"
     assert_score_consistent(res, "leaderboard-1.0")
 
     stop_at = _stop_line_arc_m(suites.cross_stop, "minor")
@@ -241,20 +250,42 @@ def _cli(*args: str, cwd: Path) -> subprocess.CompletedProcess[str]:
                           timeout=120)
 
 
+# appended to the copied plug-in: each construction notes the name of the process it happens in
+PLUGIN_MARKER = """
+
+import multiprocessing as _mp
+from pathlib import Path as _Path
+
+
+class MarkedSignalIgnorer(SignalIgnorer):
+    def __init__(self, speed: float = 8.0) -> None:
+        super().__init__(speed)
+        with _Path(__file__).with_suffix(".built").open("a") as f:
+            f.write(_mp.current_process().name + "\\n")
+"""
+
+
 def test_plugin_from_file_outside_repo_loads(suites, tmp_path: Path) -> None:
     elsewhere = tmp_path / "elsewhere"
     elsewhere.mkdir()
     plugin = elsewhere / "my_policy.py"
-    shutil.copy(PLUGINS / "signal_ignorer.py", plugin)
+    plugin.write_text((PLUGINS / "signal_ignorer.py").read_text() + PLUGIN_MARKER)
     assert ROOT not in plugin.resolve().parents
     out = tmp_path / "out"
-    res = _cli("run", "--routes", str(suites.cross_stop), "--route-ids", "main", "--policy", f"{plugin}:SignalIgnorer",
-               "--policy-arg", "speed=6", "--workers", "0", "--quiet", "--out", str(out), cwd=elsewhere)
+    spec = f"{plugin}:MarkedSignalIgnorer"
+    res = _cli("run", "--routes", str(suites.cross_stop), "--route-ids", "main", "--policy", spec,
+               "--policy-arg", "speed=6", "--planner-timeout", "30", "--workers", "0", "--quiet", "--out", str(out),
+               cwd=elsewhere)
     assert res.returncode == 0, res.stderr
     (row,) = read_route_rows(out / "routes.csv")
-    assert row.policy == f"{plugin}:SignalIgnorer"
+    assert row.policy == spec
     assert row.status == "Completed", row
-    assert row.planner_ms_mean > 0
+    built_in = plugin.with_suffix(".built").read_text().splitlines()
+    assert f"planner:{spec}" in built_in, f"the plug-in was not built in its planner process: {built_in}"
+    # speed=6 reached the plug-in: from rest to 6 m/s, then 6 m/s to the end (measured 5.89 m/s: 196 m in
+    # 33.25 s); at its default 8 m/s it would be above 7
+    mean_speed = row.km_driven * 1000.0 / row.sim_time_s  # [m/s]
+    assert 5.0 < mean_speed < 6.0, mean_speed
 
 
 # ---------------------------------------------------------------- 9. bad input

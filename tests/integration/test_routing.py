@@ -17,6 +17,7 @@ from typing import Any
 import numpy as np
 import pytest
 
+from harness.geometry import resample_polyline
 from harness.route import COMMAND_LANE_FOLLOW, COMMAND_LEFT, COMMAND_RIGHT, COMMAND_STRAIGHT, Route
 from harness.suite import Suite, SuiteError, load_suite
 from harness.sumo.frames import centre_from_front, front_from_centre, sumo_angle_from_yaw, yaw_from_sumo_angle
@@ -130,11 +131,17 @@ def test_left_turn_keeps_both_internal_lanes(grid: Path) -> None:
     (conn,) = [c for c in net.getEdge("A0B0").getConnections(net.getEdge("B0B1"))
                if c.getFromLane().allows("passenger")]
     internal = [ln for ln in route.lanes if ln.startswith(":")]
-    assert internal[0] == conn.getViaLaneID()
-    first = net.getLane(internal[0])
-    onward = [c for c in first.getOutgoing() if c.getToLane().getEdge().getID() == "B0B1"]
-    if onward and onward[0].getViaLaneID():  # an internal junction: two lanes
-        assert internal == [internal[0], onward[0].getViaLaneID()]
+    # netgenerate gives the left turn at B0 an internal junction (for both junction types): the first
+    # internal lane ends at the waiting position, a second one leads on to B0B1
+    (onward,) = [c for c in net.getLane(conn.getViaLaneID()).getOutgoing()
+                 if c.getToLane().getEdge().getID() == "B0B1"]
+    second = onward.getViaLaneID()
+    assert second.startswith(":B0_"), "the fixture lost its internal junction: this test would test nothing"
+    assert internal == [conn.getViaLaneID(), second]
+    # and the route's points run along the second lane instead of cutting across the junction
+    along = resample_polyline(_shape(net, second), 0.5)  # [P, 2] the lane every 0.5 m
+    gap = np.array([np.min(np.linalg.norm(route.points - p, axis=1)) for p in along])  # [P] [m]
+    assert gap.max() < 0.6, gap  # route points lie on the lane, 1 m apart
 
 
 def test_edge_path_length_is_the_sum_of_its_lanes(grid: Path) -> None:

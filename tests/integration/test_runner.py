@@ -26,6 +26,8 @@ pytestmark = pytest.mark.integration
 
 FAULTY = Path(__file__).resolve().parent / "plugins" / "faulty.py"
 KILL_SELF_AFTER = f"{FAULTY}:KillSelfAfter"
+WORKER_RECORDER = f"{FAULTY.parent / 'scripted.py'}:WorkerRecorder"
+GENEROUS_TIMEOUT_S = 30.0  # [s] per plan() call: the timeout is not what these tests are about
 METRICS = ("status", "termination", "DS", "RC", "IS", "collisions_pedestrian", "collisions_vehicle",
            "collisions_layout", "red_light", "stop_infraction", "outside_route_lanes_m", "route_dev",
            "route_timeout", "vehicle_blocked", "ticks", "sim_time_s", "km_driven")
@@ -48,6 +50,45 @@ def _metrics(rows) -> dict:  # type: ignore[no-untyped-def]
     return {(r.route_id, r.seed): tuple(getattr(r, c) for c in METRICS) for r in rows}
 
 
+def failure_words(row) -> str:  # type: ignore[no-untyped-def]
+    """A failed row's own words: its ``reason`` column where rows have one, else what follows "Failed - "."""
+    assert row.status.startswith("Failed - "), row
+    return getattr(row, "reason", "") or row.status.removeprefix("Failed - ")
+
+
+# ---------------------------------------------------------------- the local pool with 2 workers
+
+
+TWO_ROUTES = [{"id": "left", "edges": ["A0B0", "B0B1"]},  # ≈ 190 m each, with the suite's background traffic
+              {"id": "right", "edges": ["A0A1", "A1B1"]}]
+
+
+def test_two_workers_give_the_rows_of_one_worker(suites, tmp_path: Path) -> None:
+    """Two short routes with background traffic on the local pool (run_jobs) of 2, then of 1 worker process.
+    The policy runs inside the workers (no planner processes, fewer spawns: the planner processes in a pool
+    are the resume test's), so the pid each reset records is its worker's."""
+    suite = tmp_path / "two.yaml"
+    suite.write_text(yaml.safe_dump({"name": "it_two", "network": str(suites.grid_net), "step_length": 0.05,
+                                     "plan_every": 2, "traffic": {"vehicles": 10, "pedestrians": 5},
+                                     "routes": TWO_ROUTES}, sort_keys=False))
+    log = tmp_path / "resets.txt"
+    jobs = [RouteJob(str(suite), r["id"], 0, WORKER_RECORDER, "instant", "longest6", (("log", str(log)),))
+            for r in TWO_ROUTES]
+    rows: dict[int, list] = {2: [], 1: []}
+    workers_seen = {}
+    for n in (2, 1):
+        run_jobs(jobs, n, lambda job, res, n=n: rows[n].append(res.row), {})
+        lines = [ln.split() for ln in log.read_text().splitlines()]
+        log.unlink()
+        assert sorted((r, s) for r, s, _ in lines) == [("left", "0"), ("right", "0")], "each route run reset once"
+        workers_seen[n] = {int(pid) for _, _, pid in lines}
+    assert len(workers_seen[2]) == 2, "the 2 route runs went to 2 worker processes"
+    assert len(workers_seen[1]) == 1 and os.getpid() not in workers_seen[1] | workers_seen[2]
+    assert len(rows[1]) == len(rows[2]) == 2
+    assert all(r.status == "Completed" for r in rows[2]), [(r.status, r.termination) for r in rows[2]]
+    assert _metrics(rows[2]) == _metrics(rows[1]), "the same rows, whichever worker ran them"
+
+
 # ---------------------------------------------------------------- a worker that dies
 
 
@@ -59,7 +100,7 @@ def test_dead_worker_costs_only_its_route_run(suites, tmp_path: Path) -> None:
     rows = {r.route_id: r for r in read_route_rows(out / "routes.csv")}
     assert set(rows) == {"turns", "turns_empty"}
     dead = rows["turns"]
-    assert dead.status == "Failed - worker died (exit code -9)", dead
+    assert failure_words(dead) == "worker died (exit code -9)", dead
     assert dead.suite == "it_grid" and dead.route_index == 0 and dead.route_length_m > 200
     assert rows["turns_empty"].status == "Completed", "the next route ran on a fresh worker"
     assert not (out / "planner_stats.csv").exists(), "no planner process with --in-process-planner"
@@ -87,7 +128,7 @@ def test_sigkill_runner_then_resume_gives_one_row_per_route_run(suites, tmp_path
     suite = _three_route_suite(suites, tmp_path)
     out = tmp_path / "out"
     args = ("--routes", str(suite), "--policy", "constant-velocity", "--mode", "instant", "--workers", "1",
-            "--quiet", "--out", str(out))
+            "--planner-timeout", str(GENEROUS_TIMEOUT_S), "--quiet", "--out", str(out))
     proc = subprocess.Popen(_cli(*args), cwd=tmp_path, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
                             start_new_session=True)  # its own process group: the worker and planner with it
     try:
@@ -136,7 +177,7 @@ def test_sigkill_runner_then_resume_gives_one_row_per_route_run(suites, tmp_path
 def test_ray_backend_gives_the_local_results(suites, tmp_path: Path) -> None:
     ray = pytest.importorskip("ray")
     request = {"routes": str(suites.grid), "policy": "constant-velocity", "mode": "instant", "seeds": (0, 1),
-               "quiet": True}
+               "quiet": True, "planner_timeout_s": GENEROUS_TIMEOUT_S}
     local = run_suite(RunRequest(**request, workers=0, out=tmp_path / "local"))  # type: ignore[arg-type]
     ray.init(num_cpus=2, include_dashboard=False, log_to_driver=False)
     try:
@@ -148,7 +189,7 @@ def test_ray_backend_gives_the_local_results(suites, tmp_path: Path) -> None:
     finally:
         ray.shutdown()
     rows = {r.route_id: r for r in read_route_rows(killed / "routes.csv")}
-    assert rows["turns"].status.startswith("Failed - ray task failed: "), rows["turns"]
+    assert failure_words(rows["turns"]).startswith("ray task failed: "), rows["turns"]
     assert rows["turns_empty"].status == "Completed"
     a, b = read_route_rows(local / "routes.csv"), read_route_rows(remote / "routes.csv")
     assert len(a) == len(b) == 4

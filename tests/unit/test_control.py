@@ -5,17 +5,18 @@ re-projected, as the harness does at plan_every = 2): the next 8 path points at 
 spacing at the desired speed, measured along the path from the ego's projection, in the
 ego frame. The kinematic bicycle closes the loop; dt = 0.05 s.
 
-Measured with the default ControllerConfig (k = 0.1 s, L0 = 2 m, L in [2, 10] m, P-only
+Measured with the default ControllerConfig (k = 0.4 s, L0 = 3 m, L in [2, 10] m, P-only
 speed loop Kp = 1/s), cross-track error of the geometric centre:
-- straight, 8 m/s, start at rest 1 m off the line: |v - 8| < 0.3 m/s after 3.9 s,
+- straight, 8 m/s, start at rest 1 m off the line: |v - 8| < 0.3 m/s after 3.95 s,
   cross-track < 0.1 m after 2.35 s, 0.000 m / 8.000 m/s after 10 s, no speed overshoot.
 - 90 deg turn (30 m straight, arc, 80 m straight, the last 4.5 s of path unused),
   max over the run / RMS over the run / RMS over the arc only:
-  R = 10 m, 8 m/s: 0.31 / 0.11 / 0.24 m;   R = 12 m, 8 m/s: 0.26 / 0.09 / 0.20 m;
-  R = 15 m, 8 m/s: 0.21 / 0.08 / 0.16 m;   R = 12 m, 6 m/s: 0.12 / 0.04 / 0.06 m;
-  R = 15 m, 7 m/s: 0.15 / 0.05 / 0.09 m. With plan_every = 2 and re-projection
-  (as the harness runs): R = 12 m, 8 m/s: 0.23 / 0.08 / 0.16 m. Speed stays within
-  0.05 m/s of the target through the arc.
+  R = 10 m, 8 m/s: 0.424 / 0.168 / 0.286 m;   R = 12 m, 8 m/s: 0.347 / 0.138 / 0.219 m;
+  R = 12 m, 6 m/s: 0.263 / 0.091 / 0.147 m;   R = 15 m, 7 m/s: 0.237 / 0.087 / 0.130 m.
+  With plan_every = 2 and re-projection (as the harness runs): R = 12 m, 8 m/s:
+  0.361 / 0.141 / 0.230 m. Speed stays within 0.044 m/s of the target through the arc; the
+  final heading is 90 deg to 1e-4 rad. (The look-ahead was 0.1 s / 2 m before ltf needed a
+  longer one; that tracked ideal plans tighter, R = 10 m: 0.31 / 0.11 / 0.24 m.)
 - stop (all waypoints collapse onto the ego) from 8 m/s: full brake, stopped after
   4.0 m (v^2 / 2|a_min| = 4.0 m), speed never negative, never moves backwards.
 """
@@ -135,23 +136,34 @@ def test_straight_line_converges_to_speed_and_line() -> None:
 # ---------------------------------------------------------------- (2) 90 degree turn
 
 
+TURN_MARGIN = 1.10  # limits = the errors measured in the module docstring + 10 %: tracking 10 % worse fails
+
+
 @pytest.mark.parametrize(
-    ("radius", "speed", "plan_every"),
-    [(10.0, 8.0, 1), (12.0, 8.0, 1), (12.0, 6.0, 1), (15.0, 7.0, 1), (12.0, 8.0, 2)],
+    ("radius", "speed", "plan_every", "measured"),
+    [  # measured (max, RMS, RMS over the arc) cross-track error [m] with the default gains
+        (10.0, 8.0, 1, (0.424, 0.168, 0.286)),
+        (12.0, 8.0, 1, (0.347, 0.138, 0.219)),
+        (12.0, 6.0, 1, (0.263, 0.091, 0.147)),
+        (15.0, 7.0, 1, (0.237, 0.087, 0.130)),
+        (12.0, 8.0, 2, (0.361, 0.141, 0.230)),
+    ],
 )
-def test_ninety_degree_turn_tracking(radius: float, speed: float, plan_every: int) -> None:
+def test_ninety_degree_turn_tracking(radius: float, speed: float, plan_every: int,
+                                     measured: tuple[float, float, float]) -> None:
     path = turn_path(radius)
     planner = PathPlanner(path, speed=speed)
     start = EgoState(x=float(path[0, 0]), y=0.0, yaw=0.0, speed=speed)
     cte, v, states = drive(planner, start, seconds=30.0, plan_every=plan_every)
     assert states[-1].y > radius + 5.0, "the ego must have completed the turn"
-    assert abs(states[-1].yaw - math.pi / 2) < 0.05
+    assert abs(states[-1].yaw - math.pi / 2) < 1e-3
     in_arc = np.array([s.x > -1.0 and s.y < radius + 1.0 for s in states[1:]])  # [N]
     assert in_arc.sum() > 20
-    assert cte.max() < 1.0
-    assert rms(cte) < 0.3
-    assert rms(cte[in_arc]) < 0.3
-    assert np.all(np.abs(v - speed) < 0.3)  # the chord-based target speed barely drops in the arc
+    max_cte, rms_cte, rms_arc = measured
+    assert cte.max() < TURN_MARGIN * max_cte
+    assert rms(cte) < TURN_MARGIN * rms_cte
+    assert rms(cte[in_arc]) < TURN_MARGIN * rms_arc
+    assert np.all(np.abs(v - speed) < 0.05)  # measured <= 0.044 m/s: the chord-based target speed barely drops
 
 
 # ---------------------------------------------------------------- (3) stop

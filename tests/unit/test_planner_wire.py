@@ -47,16 +47,75 @@ def test_plan_request_round_trip_is_exact() -> None:
     assert back.channels == obs.channels
 
 
-def test_plan_request_header_is_fixed_layout_without_pickle() -> None:
+def test_plan_request_is_the_documented_struct_layout_byte_for_byte() -> None:
     obs = _obs(np.random.default_rng(1), m=5)
     msg = wire.pack_plan_request(1, obs)  # channels and shm unchanged: header + route only
-    assert len(msg) == wire._PLAN_REQ.size + 5 * 2 * 4
-    assert not msg.startswith(b"\x80"), "no pickle protocol header"
-    reply = wire.pack_plan_reply(1, Plan(np.ones((8, 2), np.float32)), 0.5)
-    assert len(reply) == wire._PLAN_REP.size + 8 * 2 * 4 and not reply.startswith(b"\x80")
-    assert msg[0] == wire.MSG_PLAN and struct.unpack_from("<I", msg, 1)[0] == 1
+    tp = obs.target_point
+    # the module docstring's layout, written out here: type, seq, speed, t [f64], command [i32],
+    # target x, y [f32], C, H, W [u16], M [u32], flags [u8], then the route ahead float32 [M, 2]
+    head = struct.pack("<BIddiffHHHIB", 2, 1, obs.speed, obs.t, 3, float(tp[0]), float(tp[1]), len(CHANNELS), 32, 32,
+                       5, 0)
+    assert msg == head + obs.route_ahead.astype("<f4").tobytes()
     req = wire.unpack_plan_request(msg)
     assert req.channels is None and req.shm_name is None
+    reply = wire.pack_plan_reply(1, Plan(np.ones((8, 2), np.float32)), 0.5)
+    # type, seq, compute [ms, f64], T [u16], dims, mode [u8], think_score [f64], flags [u8], T', dims' [u16, u8]
+    want = struct.pack("<BIdHBBdBHB", 12, 1, 0.5, 8, 2, 0, float("nan"), 0, 0, 0) + np.ones(16, "<f4").tobytes()
+    assert reply == want
+
+
+def _every_message() -> list[tuple[bytes, object]]:
+    """(message, its decoder) for every message type the parent and the child exchange."""
+    rng = np.random.default_rng(11)
+    obs = _obs(rng)
+    plan = Plan(rng.normal(size=(8, 3)).astype(np.float32), mode="thinking", think_score=0.4,
+                initial_waypoints=rng.normal(size=(8, 3)).astype(np.float32))
+    info = RouteInfo("r", "s", rng.normal(size=(30, 2)).astype(np.float32), np.zeros(30, np.int8), 29.0, 3)
+    return [(wire.pack_plan_request(1, obs, tuple(obs.channels), "psm_x"), wire.unpack_plan_request),
+            (wire.pack_plan_reply(2, plan, 3.5), wire.unpack_plan_reply),
+            (wire.pack_reset(3, info), wire.unpack_reset),
+            (wire.pack_ready(True), wire.unpack_ready),
+            (wire.pack_error(4, wire.ERR_EXCEPTION, "RuntimeError: x"), wire.unpack_error),
+            (wire.pack_ok(5, 1.0), lambda m: wire.PREFIX.unpack_from(m))]
+
+
+def _forbid_pickle(monkeypatch: pytest.MonkeyPatch) -> None:
+    import pickle
+    from multiprocessing.reduction import ForkingPickler
+
+    def refuse(*args: object, **kwargs: object) -> None:
+        raise AssertionError("the wire format pickled or unpickled something")
+
+    for name in ("dumps", "loads", "dump", "load", "Pickler", "Unpickler"):
+        monkeypatch.setattr(pickle, name, refuse)
+    monkeypatch.setattr(ForkingPickler, "dumps", refuse)
+    monkeypatch.setattr(ForkingPickler, "loads", refuse)
+
+
+def test_encoding_and_decoding_every_message_never_touches_pickle(monkeypatch: pytest.MonkeyPatch) -> None:
+    _forbid_pickle(monkeypatch)
+    for msg, decode in _every_message():
+        assert isinstance(msg, bytes)
+        decode(msg)  # type: ignore[operator]
+    obs = _obs(np.random.default_rng(12))
+    buf = bytearray(obs.bev.size)
+    _, back = _round_trip(obs, buf, tuple(obs.channels), "psm_y")
+    assert np.array_equal(back.bev, obs.bev)
+
+
+@pytest.mark.parametrize("protocol", [2, 4, 5])
+def test_decoders_refuse_a_pickled_object(protocol: int) -> None:
+    import pickle
+
+    rng = np.random.default_rng(13)
+    obs = _obs(rng, size=4)
+    plan = Plan(np.ones((8, 2), np.float32))
+    info = RouteInfo("r", "s", np.zeros((3, 2), np.float32), np.zeros(3, np.int8), 2.0, 0)
+    for decode, value in ((wire.unpack_plan_request, obs), (wire.unpack_plan_reply, plan),
+                          (wire.unpack_reset, info), (wire.unpack_ready, True)):
+        blob = pickle.dumps(value, protocol=protocol)
+        with pytest.raises(wire.WireError):
+            decode(blob)
 
 
 def test_read_bev_copies_out_of_the_reused_block() -> None:
@@ -179,3 +238,11 @@ def test_ready_carries_privileged_and_wire_version() -> None:
     other = wire._READY.pack(wire.MSG_READY, 0, wire.WIRE_VERSION + 1, 0)
     with pytest.raises(wire.WireError, match="wire version"):
         wire.unpack_ready(other)
+
+
+def test_unpack_error_and_ready_refuse_another_message_type() -> None:
+    ok = wire.pack_ok(3, 1.0)
+    with pytest.raises(wire.WireError, match="expected an ERROR"):
+        wire.unpack_error(ok + b"padding")
+    with pytest.raises(wire.WireError, match="expected a READY"):
+        wire.unpack_ready(wire.pack_error(0, wire.ERR_EXCEPTION, "x"))

@@ -287,7 +287,9 @@ def pack_error(seq: int, kind: int, text: str) -> bytes:
 
 def unpack_error(msg: bytes) -> tuple[int, int, str]:
     _take(msg, 0, _ERROR.size, "ERROR header")
-    _, seq, kind = _ERROR.unpack_from(msg)
+    mtype, seq, kind = _ERROR.unpack_from(msg)
+    if mtype != MSG_ERROR:
+        raise WireError(f"expected an ERROR message ({MSG_ERROR}), got type {mtype}")
     return seq, kind, msg[_ERROR.size:].decode("utf-8", errors="replace")
 
 
@@ -302,7 +304,9 @@ def pack_ready(privileged: bool) -> bytes:
 def unpack_ready(msg: bytes) -> bool:
     """The policy's ``privileged`` flag; WireError for another wire version."""
     _take(msg, 0, _READY.size, "READY")
-    _, _, version, flags = _READY.unpack_from(msg)
+    mtype, _, version, flags = _READY.unpack_from(msg)
+    if mtype != MSG_READY:
+        raise WireError(f"expected a READY message ({MSG_READY}), got type {mtype}")
     if version != WIRE_VERSION:
         raise WireError(f"planner process speaks wire version {version}, this harness {WIRE_VERSION}")
     return bool(flags & READY_PRIVILEGED)

@@ -60,12 +60,19 @@ class RaiseAfter(_Driver):
 
 
 class SleepAfter(_Driver):
-    def __init__(self, calls: int = 5, seconds: float = 30.0, route_id: str = "") -> None:
+    """Hangs for ``seconds``; with ``marker`` set it first appends its process id to that file, so a test
+    can tell the moment it hangs (and stand in for the timeout's clock)."""
+
+    def __init__(self, calls: int = 5, seconds: float = 30.0, route_id: str = "", marker: str = "") -> None:
         super().__init__(calls, route_id)
         self.seconds = float(seconds)  # [s]
+        self.marker = str(marker)
 
     def plan(self, obs: Observation) -> Plan:
         if self._due():
+            if self.marker:
+                with open(self.marker, "a") as f:
+                    f.write(f"{os.getpid()}\n")
             time.sleep(self.seconds)
         return self._drive(obs)
 

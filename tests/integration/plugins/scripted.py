@@ -86,3 +86,48 @@ class StopThenGo:
             v = self.speed
         # the controller's target speed is |w1 - w0| / 0.5 s = v
         return Plan(along_route(obs.route_ahead, v * 0.5 * np.arange(1, HORIZON + 1)))
+
+
+def forbid_pickle() -> None:
+    """From now on, in this process, anything that pickles or unpickles raises (the wire must not need it)."""
+    import pickle
+    from multiprocessing.connection import Connection
+    from multiprocessing.reduction import ForkingPickler
+
+    def refuse(*args: object, **kwargs: object) -> None:
+        raise AssertionError("pickle used in the planner process")
+
+    for name in ("dumps", "loads", "dump", "load", "Pickler", "Unpickler"):
+        setattr(pickle, name, refuse)
+    ForkingPickler.dumps = refuse  # type: ignore[method-assign, assignment]
+    ForkingPickler.loads = refuse  # type: ignore[method-assign, assignment]
+    Connection.send = refuse  # type: ignore[method-assign, assignment]  # send/recv pickle; send_bytes does not
+    Connection.recv = refuse  # type: ignore[method-assign, assignment]
+
+
+class PickleFree(StraightAhead):
+    """StraightAhead, built in a process where pickle then raises (see ``forbid_pickle``)."""
+
+    def __init__(self, speed: float = 8.0) -> None:
+        super().__init__(speed)
+        forbid_pickle()
+
+
+class WorkerRecorder:
+    """Follows the route at ``speed``; each reset appends "route_id seed pid" to ``log`` (with an in-process
+    planner, the pid of the worker process that runs the route)."""
+
+    privileged = False
+
+    def __init__(self, log: str, speed: float = 8.0) -> None:
+        self.log = str(log)
+        self.speed = float(speed)  # [m/s]
+
+    def reset(self, route: RouteInfo) -> None:
+        import os
+
+        with open(self.log, "a") as f:
+            f.write(f"{route.route_id} {route.seed} {os.getpid()}\n")
+
+    def plan(self, obs: Observation) -> Plan:
+        return Plan(along_route(obs.route_ahead, self.speed * 0.5 * np.arange(1, HORIZON + 1)))
