@@ -19,6 +19,7 @@ from harness.report.rows import RouteRow, group_infractions, read_infractions, r
 from harness.report.summary import write_summary
 from harness.route import Route
 from harness.run.jobs import JobResult, RouteJob
+from harness.run.provenance import file_digest, policy_weights
 from harness.run.runner import (
     BackendError,
     check_backend,
@@ -112,6 +113,7 @@ def run_suite(req: RunRequest) -> Path:
         raise BackendError(f"--planner-timeout must be > 0 seconds, got {req.planner_timeout_s}")
     probe = make_policy(req.policy, dict(req.policy_kwargs) | ({"mode": req.mode} if req.policy == "futurex" else {}))
     planner_process = not req.in_process_planner and not getattr(probe, "privileged", False)
+    weights_digest = file_digest(policy_weights(probe))  # recorded in every row and its config_hash
     close = getattr(probe, "close", None)
     if callable(close):
         close()
@@ -123,7 +125,7 @@ def run_suite(req: RunRequest) -> Path:
     stats_csv = str((out / "planner_stats.csv").resolve()) if planner_process else ""
     jobs = [RouteJob(str(suite.path), rid, seed, req.policy, req.mode, req.scoring, req.policy_kwargs, req.video,
                      planner_process=planner_process, planner_timeout_s=req.planner_timeout_s,
-                     planner_stats_csv=stats_csv)
+                     planner_stats_csv=stats_csv, weights_digest=weights_digest)
             for seed in req.seeds for rid in ids]
     todo = pending_jobs(jobs, out, req.resume)
     meta = {j.key: (suite.name, routes[j.route_id].length_m, routes[j.route_id].index) for j in jobs}

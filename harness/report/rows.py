@@ -76,6 +76,11 @@ class RouteRow:
     success: float = math.nan  # 1.0 / 0.0: Bench2Drive success; NaN when not known (older files)
     efficiency: float = math.nan  # [%] Bench2Drive driving efficiency (20 checkpoints); NaN if none
     smoothness: float = math.nan  # [0-1] Bench2Drive driving smoothness (comfortable 2 s windows)
+    suite_digest: str = ""  # sha256 (12 hex) of the suite YAML (harness.run.provenance)
+    network_digest: str = ""  # sha256 of the .net.xml (+ the .poly.xml's)
+    weights_digest: str = ""  # sha256 of the policy's weights file, "" if it has none
+    harness_commit: str = ""  # git commit of the harness source (+dirty), "unknown" outside a checkout
+    policy_kwargs: str = ""  # the policy's keyword arguments as JSON (sorted keys)
 
     def __post_init__(self) -> None:
         _coerce_fields(self)

@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import functools
 import hashlib
+import json
 import math
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
@@ -24,6 +25,7 @@ from harness.report.rows import RouteRow
 from harness.route import Route
 from harness.run.dagger import HandoverSchedule, expert_steps
 from harness.run.episode import EpisodeConfig, EpisodeLog, route_info, run_episode
+from harness.run.provenance import DIGEST_CHARS, Digests, file_digest, harness_commit, kwargs_text
 from harness.sense.bev import BevRenderer, BevSpec
 from harness.sense.static_map import StaticMap
 from harness.suite import RouteSpec, Suite, load_suite, per_km_length_m
@@ -50,6 +52,7 @@ class RouteJob:
     planner_timeout_s: float = 1.0  # [s] per plan() call, planner process only (SPEC §9)
     planner_stats_csv: str = ""  # when set (planner process): append this run's planner timing there
     handover: HandoverSchedule | None = None  # DAgger collection: the autopilot takes over at times
+    weights_digest: str = ""  # sha256 of the policy's weights file (harness.run.provenance), "" if none
 
     @property
     def key(self) -> tuple[str, int, str, str]:
@@ -71,11 +74,20 @@ def harness_version() -> str:
     return __version__
 
 
+def config_digests(job: RouteJob) -> Digests:
+    """The digests a row records (harness.run.provenance): suite, network, weights, harness commit, kwargs."""
+    suite = _suite(job.suite_path)
+    network = file_digest(suite.network) + (f"+{file_digest(suite.poly)}" if suite.poly else "")
+    return Digests(suite_digest=file_digest(job.suite_path), network_digest=network,
+                   weights_digest=job.weights_digest, harness_commit=harness_commit(),
+                   policy_kwargs=kwargs_text(job.policy_kwargs))
+
+
 def config_hash(job: RouteJob) -> str:
-    text = Path(job.suite_path).read_bytes()
-    h = hashlib.sha256(text)
-    h.update(repr((job.route_id, job.policy, job.mode, job.scoring, job.policy_kwargs, harness_version())).encode())
-    return h.hexdigest()[:12]
+    """Digest of everything that decides a route run's outcome besides its seed (``--resume`` keys on it)."""
+    parts = dict(config_digests(job)) | {"route_id": job.route_id, "policy": job.policy, "mode": job.mode,
+                                   "scoring": job.scoring, "harness_version": harness_version()}
+    return hashlib.sha256(json.dumps(parts, sort_keys=True).encode()).hexdigest()[:DIGEST_CHARS]
 
 
 @functools.lru_cache(maxsize=4)
@@ -216,6 +228,7 @@ def make_row(job: RouteJob, suite: Suite, route: Route, log: EpisodeLog, score: 
         ticks=log.ticks, sim_time_s=log.sim_time_s, wall_time_s=log.wall_time_s,
         realtime_factor=log.sim_time_s / log.wall_time_s if log.wall_time_s > 0 else math.nan,
         harness_version=harness_version(), sumo_version=sumo_version, config_hash=config_hash(job),
+        **config_digests(job),
         route_index=route.index, reason=log.reason, carla_town=suite.carla_town, route_length_dense_m=route.length_m,
         min_speed=criteria.min_speed.actual_value if ran and criteria is not None else math.nan,
         min_speed_infractions=sum(v < MIN_SPEED_SUCCESS_PCT for v in speed_values),

@@ -29,7 +29,7 @@ from harness.report.rows import (
     read_route_rows,
     run_key,
 )
-from harness.run.jobs import JobResult, RouteJob, config_hash, execute_job, harness_version
+from harness.run.jobs import JobResult, RouteJob, config_digests, config_hash, execute_job, harness_version
 
 WORKER_POLL_S = 0.5  # [s] how often the supervisor checks for dead workers (and workers for a dead supervisor)
 BACKENDS = ("local", "ray")
@@ -87,6 +87,7 @@ def failed_result(job: RouteJob, reason: str, route_length_m: float = math.nan, 
         think_ratio=nan, planner_ms_mean=nan, planner_ms_p95=nan, ticks=0, sim_time_s=0.0, wall_time_s=0.0,
         realtime_factor=nan, harness_version=harness_version(), sumo_version="", config_hash=config_hash(job),
         route_index=route_index, reason=reason, route_length_dense_m=route_length_m, success=0.0,
+        **config_digests(job),
     )
     return JobResult(row, [], [])
 
@@ -226,11 +227,32 @@ def write_result(out: Path, res: JobResult) -> None:
     append_route_row(out / "routes.csv", res.row)
 
 
+class ResumeMismatch(BackendError):
+    """``--resume`` into a run directory whose rows come from another configuration."""
+
+
 def pending_jobs(jobs: Iterable[RouteJob], out: Path, resume: bool) -> list[RouteJob]:
-    """The jobs still to run; on resume, first drops side rows of route runs that have no routes.csv row."""
-    done = completed_keys(out / "routes.csv") if resume else set()
-    if resume:
-        prune_unfinished(out)
+    """The jobs still to run; on resume, first drops side rows of route runs that have no routes.csv row.
+
+    Resuming refuses (ResumeMismatch) when a done route run's ``config_hash`` differs from this run's for the
+    same (route, seed, policy, mode): its suite, network, policy kwargs, weights or harness commit changed,
+    and mixing its rows with new ones would average two configurations.
+    """
+    jobs = list(jobs)
+    if not resume:
+        return jobs
+    path = out / "routes.csv"
+    done = {run_key(r): r for r in read_route_rows(path)} if path.is_file() else {}
+    for j in jobs:
+        row = done.get(j.key)
+        if row is not None and row.config_hash != config_hash(j):
+            mine = config_digests(j)
+            differs = [k for k, v in dict(mine).items() if getattr(row, k, "") != v] or ["config_hash"]
+            raise ResumeMismatch(
+                f"--resume: {path} holds {j.route_id} seed {j.seed} from another configuration (config_hash "
+                f"{row.config_hash}, this run {config_hash(j)}; differs: {', '.join(differs)}); "
+                "use another --out, or remove that directory")
+    prune_unfinished(out)
     return [j for j in jobs if j.key not in done]
 
 
