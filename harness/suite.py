@@ -86,6 +86,7 @@ class Suite:
     routes: tuple[RouteSpec, ...]
     carla_town: str = ""  # the CARLA town it imitates (one of CARLA_TOWNS), "" if none
     route_length: str = ROUTE_LENGTH_DENSE  # per-km length: "dense" | "waypoints" (ROUTE_LENGTHS)
+    latency: str = "none"  # planner latency setting (parse_latency; docs/latency.md); --latency overrides it
 
     def __post_init__(self) -> None:
         if self.carla_town and self.carla_town not in CARLA_TOWNS:
@@ -110,7 +111,103 @@ def per_km_length_m(suite: Suite, spec: RouteSpec, dense_length_m: float) -> flo
     return dense_length_m
 
 
-_SUITE_KEYS = {"name", "network", "step_length", "plan_every", "traffic", "routes", "carla_town", "route_length"}
+# ---------------------------------------------------------------- planner latency (docs/latency.md)
+
+LATENCY_NONE = "none"  # synchronous: the world waits for the planner (today's loop, the default)
+#: the FutureX paper's Table 6 (one NVIDIA H20 GPU) [ms]: LTF, FutureX-All at N = 4 (K = 2) and N = 2 (K = 4)
+PAPER_H20_LTF_MS = 2.3
+PAPER_H20_ALL_K2_MS = 17.0
+PAPER_H20_ALL_K4_MS = 31.3
+
+
+class LatencyError(ValueError):
+    """A latency setting that does not parse (the message names the value and the grammar)."""
+
+
+@dataclass(frozen=True)
+class Latency:
+    """How long a plan takes to reach the controller: a plan computed from the observation at sim time t takes
+    effect on the first tick at or after t + delay (harness.run.episode). ``text`` is the canonical setting."""
+
+    text: str = LATENCY_NONE  # canonical spelling, recorded in routes.csv's ``latency`` column
+    instant_ms: float = 0.0  # [ms] delay of an instant-mode plan (fixed / per-mode / paper-h20)
+    thinking_ms: float = 0.0  # [ms] delay of a thinking-mode plan
+    measured_factor: float = 0.0  # [-] > 0: the delay is this times the planner's measured time (measured[:k])
+
+    @property
+    def synchronous(self) -> bool:
+        return self.text == LATENCY_NONE
+
+    @property
+    def reproducible(self) -> bool:
+        """Every setting but ``measured`` gives the same run on every machine."""
+        return self.measured_factor == 0.0
+
+    def delay_s(self, mode: str, measured_ms: float) -> float:
+        """[s] the delay of one plan, known only after the call returned (its mode, its measured time)."""
+        if self.measured_factor > 0.0:
+            return self.measured_factor * measured_ms / 1e3
+        return (self.thinking_ms if mode == "thinking" else self.instant_ms) / 1e3
+
+
+LATENCY_GRAMMAR = ("none | fixed:MS | instant=MS,thinking=MS | paper-h20 | paper-h20:k4 | measured | measured:FACTOR")
+
+
+def _ms(text: str, value: str) -> float:
+    try:
+        ms = float(value)
+    except ValueError:
+        raise LatencyError(f"latency {text!r}: {value!r} is not a number of milliseconds ({LATENCY_GRAMMAR})") from None
+    if not math.isfinite(ms) or ms < 0:
+        raise LatencyError(f"latency {text!r}: milliseconds must be finite and >= 0, got {value!r}")
+    return ms
+
+
+def _g(x: float) -> str:
+    return f"{x:g}"
+
+
+def parse_latency(text: str) -> Latency:
+    """Parse a latency setting (the ``--latency`` flag, the suite's ``latency`` key); LatencyError if malformed."""
+    raw = text.strip().lower() if isinstance(text, str) else text
+    if not isinstance(raw, str) or not raw:
+        raise LatencyError(f"latency {text!r}: expected one of {LATENCY_GRAMMAR}")
+    if raw == LATENCY_NONE:
+        return Latency()
+    if raw == "paper-h20":
+        return Latency(raw, PAPER_H20_LTF_MS, PAPER_H20_ALL_K2_MS)
+    if raw == "paper-h20:k4":
+        return Latency(raw, PAPER_H20_LTF_MS, PAPER_H20_ALL_K4_MS)
+    head, sep, arg = raw.partition(":")
+    if head == "fixed" and sep:
+        ms = _ms(text, arg)
+        return Latency(f"fixed:{_g(ms)}", ms, ms)
+    if head == "measured":
+        factor = 1.0
+        if sep:
+            try:
+                factor = float(arg)
+            except ValueError:
+                factor = math.nan
+            if not math.isfinite(factor) or factor <= 0:
+                raise LatencyError(f"latency {text!r}: the measured factor must be a number > 0, got {arg!r}")
+        return Latency(f"measured:{_g(factor)}", measured_factor=factor)
+    if "=" in raw:
+        parts: dict[str, float] = {}
+        for item in raw.split(","):
+            key, eq, value = item.strip().partition("=")
+            if not eq or key not in ("instant", "thinking") or key in parts:
+                raise LatencyError(f"latency {text!r}: per-mode latency is instant=MS,thinking=MS, got {item.strip()!r}")
+            parts[key] = _ms(text, value)
+        if len(parts) != 2:
+            raise LatencyError(f"latency {text!r}: give both instant=MS and thinking=MS")
+        return Latency(f"instant={_g(parts['instant'])},thinking={_g(parts['thinking'])}", parts["instant"],
+                       parts["thinking"])
+    raise LatencyError(f"latency {text!r}: expected one of {LATENCY_GRAMMAR}")
+
+
+_SUITE_KEYS = {"name", "network", "step_length", "plan_every", "traffic", "routes", "carla_town", "route_length",
+               "latency"}
 _ROUTE_KEYS = {"id", "edges", "waypoints", "traffic", "scenarios"}
 _TRAFFIC_KEYS = {f.name for f in fields(TrafficSpec)}
 _SCENARIO_KEYS = {"type", "at"}
@@ -238,5 +335,10 @@ def load_suite(name_or_path: str | Path) -> Suite:
     length = raw.get("route_length", ROUTE_LENGTH_DENSE)
     if not isinstance(length, str):
         raise SuiteError(file, f"must be one of {list(ROUTE_LENGTHS)}", field="route_length", value=length)
+    latency = raw.get("latency", LATENCY_NONE)
+    try:
+        latency = parse_latency(str(latency) if isinstance(latency, (int, float)) else latency).text
+    except LatencyError as exc:
+        raise SuiteError(file, str(exc), field="latency", value=raw.get("latency")) from None
     return Suite(name, file, network, poly if poly.is_file() else None, float(step), plan_every, traffic, routes,
-                 carla_town=town, route_length=length)
+                 carla_town=town, route_length=length, latency=latency)

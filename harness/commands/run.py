@@ -29,7 +29,7 @@ from harness.run.runner import (
     run_jobs,
     write_result,
 )
-from harness.suite import Suite, SuiteError, load_suite
+from harness.suite import LatencyError, Suite, SuiteError, load_suite, parse_latency
 from harness.sumo.routing import resolve_route
 
 NAME = "run"
@@ -60,6 +60,10 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                    help="[s] per plan() call; a slower planner fails its route (default 1.0)")
     p.add_argument("--in-process-planner", action="store_true",
                    help="run the policy inside the route's process (no planner process, no timeout, no isolation)")
+    p.add_argument("--latency", type=latency_arg, default=None, metavar="SETTING",
+                   help="planner latency: none (default: synchronous), fixed:MS, instant=MS,thinking=MS, paper-h20 "
+                        "(the FutureX paper's Table 6; paper-h20:k4 for K = 4), measured[:FACTOR] (not reproducible); "
+                        "overrides the suite's latency key (docs/latency.md)")
     p.add_argument("--intervals", choices=DESIGNS, default=DEFAULT_DESIGN,
                    help="95 %% intervals of summary.csv/png: routes-fixed (default: seeds resampled within each "
                         "route) or routes-sampled (routes resampled too)")
@@ -84,6 +88,15 @@ class RunRequest:
     planner_timeout_s: float = 1.0  # [s] per plan() call (SPEC §9), planner process only
     in_process_planner: bool = False  # run the policy inside the route's process (no timeout, no isolation)
     intervals: Design = DEFAULT_DESIGN  # how summary.csv/png's intervals resample (harness.report.intervals)
+    latency: str = ""  # planner latency setting (harness.suite.parse_latency); "" = the suite's latency key
+
+
+def latency_arg(text: str) -> str:
+    """argparse type of --latency: the canonical setting (harness.suite.parse_latency)."""
+    try:
+        return parse_latency(text).text
+    except LatencyError as exc:
+        raise argparse.ArgumentTypeError(str(exc)) from exc
 
 
 SINGLE_MODE_POLICIES = {"ltf": "instant"}  # built-ins with one mode only
@@ -125,7 +138,8 @@ def run_suite(req: RunRequest) -> Path:
     stats_csv = str((out / "planner_stats.csv").resolve()) if planner_process else ""
     jobs = [RouteJob(str(suite.path), rid, seed, req.policy, req.mode, req.scoring, req.policy_kwargs, req.video,
                      planner_process=planner_process, planner_timeout_s=req.planner_timeout_s,
-                     planner_stats_csv=stats_csv, weights_digest=weights_digest)
+                     planner_stats_csv=stats_csv, weights_digest=weights_digest,
+                     latency=parse_latency(req.latency).text if req.latency else "")
             for seed in req.seeds for rid in ids]
     todo = pending_jobs(jobs, out, req.resume)
     meta = {j.key: (suite.name, routes[j.route_id].length_m, routes[j.route_id].index) for j in jobs}
@@ -190,7 +204,7 @@ def main(args: argparse.Namespace) -> int:
         out=args.out, resume=args.resume, scoring=args.scoring, video=args.video,
         policy_kwargs=tuple(args.policy_arg), quiet=args.quiet,
         backend=args.backend, ray_address=args.ray_address, planner_timeout_s=args.planner_timeout,
-        in_process_planner=args.in_process_planner, intervals=check_design(args.intervals),
+        in_process_planner=args.in_process_planner, intervals=check_design(args.intervals), latency=args.latency or "",
     )
     from policies import PolicyLoadError
 

@@ -81,6 +81,8 @@ class RouteRow:
     weights_digest: str = ""  # sha256 of the policy's weights file, "" if it has none
     harness_commit: str = ""  # git commit of the harness source (+dirty), "unknown" outside a checkout
     policy_kwargs: str = ""  # the policy's keyword arguments as JSON (sorted keys)
+    latency: str = "none"  # planner latency setting (harness.suite.parse_latency; docs/latency.md)
+    reproducible: int = 1  # 1: the row is the same on every machine; 0: latency ``measured`` (wall-clock timed)
 
     def __post_init__(self) -> None:
         _coerce_fields(self)

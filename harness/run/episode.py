@@ -5,7 +5,7 @@ from __future__ import annotations
 import math
 import time
 from collections import deque
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any, Protocol
 
 import numpy as np
@@ -19,10 +19,12 @@ from harness.route import Route
 from harness.run.dagger import HandoverSchedule, expert_drives
 from harness.sense.bev import CHANNELS, BevRenderer
 from harness.sense.observation import RouteTracker
+from harness.suite import LATENCY_NONE, parse_latency
 
 HISTORY_TICKS = 21  # snapshots kept for the BEV's -0.5 s / -1.0 s channels at 20 Hz
 FRAME_EVERY_PLANS = 2  # video frames keep every n-th plan (10 Hz planning -> 5 fps)
 TIME_LIMIT_MARGIN_S = 2.0  # [s] hard stop beyond the route timeout, should the criteria not end it
+EFFECT_EPS_S = 1e-6  # [s] a plan due at t takes effect on a tick whose clock reads t up to float rounding
 
 
 class WorldLike(Protocol):
@@ -49,6 +51,7 @@ class EpisodeConfig:
     keep_snapshots: bool = False  # keep every snapshot in the log (data collection)
     record_frames: bool = False  # keep (bev, plan) per planning tick (videos)
     handover: HandoverSchedule | None = None  # DAgger collection: the autopilot takes over at times
+    latency: str = LATENCY_NONE  # planner latency (harness.suite.parse_latency; docs/latency.md)
 
 
 @dataclass
@@ -72,6 +75,8 @@ class EpisodeLog:
     expert_ticks: list[bool] = field(default_factory=list)  # per tick: SUMO's driver drove the ego (handover)
     snapshots: list[Snapshot] = field(default_factory=list)
     frames: list[tuple[float, np.ndarray, Plan]] = field(default_factory=list)  # (t, bit-packed BEV, plan)
+    request_t: list[float] = field(default_factory=list)  # [s] sim time of each planner call's observation
+    effect_t: list[float] = field(default_factory=list)  # [s] sim time each plan took effect (latency: later)
 
 
 def route_info(route: Route, suite: str, seed: int) -> RouteInfo:
@@ -100,80 +105,189 @@ def _ask(policy: Policy, obs: Observation) -> Plan:
 def run_episode(world: WorldLike, policy: Policy, route: Route, criteria: Criteria, renderer: BevRenderer | None,
                 cfg: EpisodeConfig, info: RouteInfo) -> EpisodeLog:
     """Drive one route to its end; failures become the log's status, never exceptions."""
-    controlled = not getattr(policy, "privileged", False)
-    log = EpisodeLog(route=route, seed=info.seed)
-    wall0 = time.perf_counter()
-    history: deque[Snapshot] = deque(maxlen=HISTORY_TICKS)
-    tracker = RouteTracker(route)
-    controller = Controller()
-    plan: Plan | None = None
-    plan_pose: EgoState | None = None  # ego state the current plan was made at
-    max_ticks = int(math.ceil((route.time_limit_s + TIME_LIMIT_MARGIN_S) / cfg.step_length))
-    switches = None
-    if cfg.handover is not None and controlled:
-        switches = cfg.handover.switch_times(route.time_limit_s + TIME_LIMIT_MARGIN_S)  # [S] [s]
-    expert = not controlled  # who drives now: SUMO's driver model (True) or the policy via the controller
+    ep = Episode(world, route, criteria, renderer, cfg, info.seed, controlled=not getattr(policy, "privileged", False))
     try:
-        ego = world.insert_ego(route, controlled)
+        ep.begin()
         try:
             policy.reset(info)
         except PlannerFailure as exc:  # e.g. its planner process could not be restarted
             raise PlannerSetupFailure(str(exc)) from exc
         except Exception as exc:  # noqa: BLE001 - a policy that cannot start this route fails its row
             raise PlannerSetupFailure(f"planner reset failed: {type(exc).__name__}: {exc}") from exc
-        for tick in range(max_ticks):
-            snap = world.snapshot()
-            ego = snap.ego
-            log.events.extend(criteria.update(snap))
-            log.ego_track.append((snap.t, ego.x, ego.y, ego.yaw, ego.speed))
-            if cfg.keep_snapshots:
-                log.snapshots.append(snap)
-            log.ticks = tick + 1
-            if criteria.termination is not None:
-                break
-            tracker.update(ego)
-            if switches is not None and expert_drives(switches, snap.t) != expert:
-                # the new controlled flag is the old `expert`; refused off the route: try next tick
-                if world.handover(expert, tracker.index):
-                    expert = not expert
-                    if not expert:  # the policy takes over: plan now, from a fresh controller
-                        plan = None
-                        controller.reset()
-            log.expert_ticks.append(expert)
-            if not expert:
-                if plan is None or tick % cfg.plan_every == 0:
-                    obs = _observe(snap, tracker, renderer, history)
-                    t0 = time.perf_counter()
-                    plan = _ask(policy, obs)
-                    log.planner_ms.append((time.perf_counter() - t0) * 1e3)
-                    log.plan_modes.append(plan.mode)
-                    plan_pose = ego
-                    if cfg.record_frames and len(log.planner_ms) % FRAME_EVERY_PLANS == 1:
-                        log.frames.append((snap.t, np.packbits(obs.bev > 0, axis=0), plan))
-                assert plan is not None and plan_pose is not None
-                waypoints = reproject_waypoints(plan.waypoints, plan_pose, ego)  # [T, 2|3] current ego frame
-                steer, accel = controller.step(waypoints, ego, cfg.step_length)
+        obs = ep.advance()
+        while obs is not None:
+            t0 = time.perf_counter()
+            plan = _ask(policy, obs)
+            obs = ep.step(plan, (time.perf_counter() - t0) * 1e3)
+    except PlannerSetupFailure as exc:
+        ep.fail("agent_setup", str(exc))
+    except PlannerFailure as exc:
+        ep.fail("agent_crashed", str(exc))
+    except Exception as exc:  # noqa: BLE001 - a SUMO error ends the route as a failed row
+        ep.fail("simulation_crashed", f"simulation error: {type(exc).__name__}: {exc}")
+    return ep.finish()
+
+
+@dataclass(frozen=True)
+class _Pending:
+    """A plan on its way to the controller (latency): it takes effect on the first tick at or after ``effect_t``."""
+
+    plan: Plan
+    pose: EgoState  # ego state the plan was made at
+    effect_t: float  # [s] sim time it takes effect
+
+
+class Episode:
+    """The episode's tick loop as a stepper: ``advance()`` runs ticks until the planner is asked (it returns that
+    Observation) or the route ends (None); ``step(plan)`` hands the answer back and advances again.
+
+    :func:`run_episode` drives it with a policy; ``harness.gym`` drives it with an agent's actions. World errors
+    propagate; the caller records them with :meth:`fail`. :meth:`finish` closes the log once.
+    """
+
+    def __init__(self, world: WorldLike, route: Route, criteria: Criteria, renderer: BevRenderer | None,
+                 cfg: EpisodeConfig, seed: int, controlled: bool = True) -> None:
+        self.world, self.route, self.criteria, self.renderer, self.cfg = world, route, criteria, renderer, cfg
+        self.controlled = controlled
+        self.log = EpisodeLog(route=route, seed=seed)
+        self.latency = parse_latency(cfg.latency)
+        self.wall0 = time.perf_counter()
+        self.history: deque[Snapshot] = deque(maxlen=HISTORY_TICKS)
+        self.tracker = RouteTracker(route)
+        self.controller = Controller()
+        self.plan: Plan | None = None  # the plan the controller follows
+        self.plan_pose: EgoState | None = None  # ego state the current plan was made at
+        self.pending: _Pending | None = None  # a computed plan not yet in effect (latency only)
+        self.direct: tuple[float, float] | None = None  # (steer [rad], accel [m/s^2]) from step_control (gym)
+        self.max_ticks = int(math.ceil((route.time_limit_s + TIME_LIMIT_MARGIN_S) / cfg.step_length))
+        self.switches = None
+        if cfg.handover is not None and controlled:
+            self.switches = cfg.handover.switch_times(route.time_limit_s + TIME_LIMIT_MARGIN_S)  # [S] [s]
+        self.expert = not controlled  # who drives now: SUMO's driver model (True) or the policy via the controller
+        self.tick = 0
+        self.snap: Snapshot | None = None  # this tick's snapshot, while the tick is under way
+        self.done = False
+        self._obs: Observation | None = None  # the observation advance() returned; step() must answer it
+
+    def begin(self) -> None:
+        """Insert the ego (before the policy's reset, as the leaderboard does)."""
+        self.world.insert_ego(self.route, self.controlled)
+
+    def advance(self) -> Observation | None:
+        """Run ticks until the planner must be asked (its Observation) or the route ended (None)."""
+        log, cfg, world = self.log, self.cfg, self.world
+        while not self.done and self.tick < self.max_ticks:
+            if self.snap is None:  # a new tick: observe, judge, decide whether to ask
+                snap = self.snap = world.snapshot()
+                ego = snap.ego
+                log.events.extend(self.criteria.update(snap))
+                log.ego_track.append((snap.t, ego.x, ego.y, ego.yaw, ego.speed))
+                if cfg.keep_snapshots:
+                    log.snapshots.append(snap)
+                log.ticks = self.tick + 1
+                if self.criteria.termination is not None:
+                    self.done = True
+                    return None
+                self.tracker.update(ego)
+                self._handover(snap)
+                log.expert_ticks.append(self.expert)
+                if not self.expert:
+                    self._take_effect(snap.t)
+                    first = self.plan is None and self.direct is None
+                    if self.pending is None and (first or self.tick % cfg.plan_every == 0):
+                        self._obs = _observe(snap, self.tracker, self.renderer, self.history)
+                        return self._obs
+            self._drive(self.snap)
+        if not self.done:
+            self.log.termination = self.criteria.termination or "route_timeout"
+            self.done = True
+        return None
+
+    def step(self, plan: Plan, planner_ms: float) -> Observation | None:
+        """The answer to the observation ``advance`` returned, computed in ``planner_ms`` [ms]; advance again."""
+        obs, snap, log = self._obs, self.snap, self.log
+        if obs is None or snap is None:
+            raise RuntimeError("Episode.step() without an observation to answer (call advance() first)")
+        self._obs = None
+        log.planner_ms.append(planner_ms)
+        log.plan_modes.append(plan.mode)
+        log.request_t.append(snap.t)
+        if self.cfg.record_frames and len(log.planner_ms) % FRAME_EVERY_PLANS == 1:
+            log.frames.append((snap.t, np.packbits(obs.bev > 0, axis=0), plan))
+        if self.latency.synchronous:
+            self.plan, self.plan_pose = plan, snap.ego
+            log.effect_t.append(snap.t)
+        else:
+            effect_t = snap.t + self.latency.delay_s(plan.mode, planner_ms)
+            self.pending = _Pending(plan, snap.ego, effect_t)
+            self._take_effect(snap.t)
+        return self.advance()
+
+    def step_control(self, steer: float, accel: float) -> Observation | None:
+        """Answer the observation with a direct (steer [rad], accel [m/s^2]) held until the next planning tick
+        (the Gymnasium env's ``action="control"``): no plan, no controller, no latency."""
+        if self._obs is None or self.snap is None:
+            raise RuntimeError("Episode.step_control() without an observation to answer (call advance() first)")
+        self._obs = None
+        self.log.request_t.append(self.snap.t)
+        self.log.effect_t.append(self.snap.t)
+        self.direct = (float(steer), float(accel))
+        return self.advance()
+
+    def fail(self, failure: str, reason: str) -> None:
+        self.log.failure, self.log.reason = failure, reason
+        self.done = True
+
+    def finish(self) -> EpisodeLog:
+        """Close the log: the criteria's last word, status, completion, times."""
+        log, criteria = self.log, self.criteria
+        log.events.extend(criteria.finish())  # the outside-lanes event, also for failed routes
+        log.termination = criteria.termination or log.termination
+        log.status = route_status(DIALECT_LB10, log.termination, log.failure)
+        log.route_completion = criteria.route_completion
+        log.metres_completed = criteria.lane_metres_passed  # the leaderboard's IS denominator
+        log.outside_m = criteria.outside_m
+        log.sim_time_s = log.ego_track[-1][0] if log.ego_track else 0.0
+        log.wall_time_s = time.perf_counter() - self.wall0
+        return log
+
+    # ------------------------------------------------------------ one tick's parts
+
+    def _handover(self, snap: Snapshot) -> None:
+        if self.switches is not None and expert_drives(self.switches, snap.t) != self.expert:
+            if self.world.handover(self.expert, self.tracker.index):
+                self.expert = not self.expert
+                if not self.expert:  # the policy takes over: plan now, from a fresh controller
+                    self.plan, self.pending = None, None
+                    self.controller.reset()
+
+    def _take_effect(self, t: float) -> None:
+        """A pending plan whose time has come (first tick at or after its effect time) replaces the current one."""
+        if self.pending is not None and t >= self.pending.effect_t - EFFECT_EPS_S:
+            self.plan, self.plan_pose = self.pending.plan, self.pending.pose
+            self.log.effect_t.append(t)
+            self.pending = None
+
+    def _drive(self, snap: Snapshot) -> None:
+        """Steer the ego along the current plan (or hold it still before the first plan), then step the world."""
+        cfg, world = self.cfg, self.world
+        ego = snap.ego
+        if not self.expert:
+            if self.direct is not None:
+                steer, accel = self.direct
+                world.apply_ego(bicycle_step(ego, steer + world.steer_noise(snap.t), accel, cfg.step_length))
+            elif self.plan is None:  # latency: the episode's first plan is not in effect yet; the ego stands still
+                world.apply_ego(replace(ego, speed=0.0))
+            else:
+                assert self.plan_pose is not None
+                waypoints = reproject_waypoints(self.plan.waypoints, self.plan_pose, ego)  # [T, 2|3] current ego frame
+                steer, accel = self.controller.step(waypoints, ego, cfg.step_length)
                 steer += world.steer_noise(snap.t)
                 world.apply_ego(bicycle_step(ego, steer, accel, cfg.step_length))
-            history.append(snap)
-            world.step()
-        else:
-            log.termination = criteria.termination or "route_timeout"
-    except PlannerSetupFailure as exc:
-        log.failure, log.reason = "agent_setup", str(exc)
-    except PlannerFailure as exc:
-        log.failure, log.reason = "agent_crashed", str(exc)
-    except Exception as exc:  # noqa: BLE001 - a SUMO error ends the route as a failed row
-        log.failure, log.reason = "simulation_crashed", f"simulation error: {type(exc).__name__}: {exc}"
-    log.events.extend(criteria.finish())  # the outside-lanes event, also for failed routes
-    log.termination = criteria.termination or log.termination
-    log.status = route_status(DIALECT_LB10, log.termination, log.failure)
-    log.route_completion = criteria.route_completion
-    log.metres_completed = criteria.lane_metres_passed  # the leaderboard's IS denominator
-    log.outside_m = criteria.outside_m
-    log.sim_time_s = log.ego_track[-1][0] if log.ego_track else 0.0
-    log.wall_time_s = time.perf_counter() - wall0
-    return log
+        self.history.append(snap)
+        world.step()
+        self.tick += 1
+        self.snap = None
 
 
 def _observe(snap: Snapshot, tracker: RouteTracker, renderer: BevRenderer | None, history: Any) -> Observation:

@@ -28,7 +28,7 @@ from harness.run.episode import EpisodeConfig, EpisodeLog, route_info, run_episo
 from harness.run.provenance import DIGEST_CHARS, Digests, file_digest, harness_commit, kwargs_text
 from harness.sense.bev import BevRenderer, BevSpec
 from harness.sense.static_map import StaticMap
-from harness.suite import RouteSpec, Suite, load_suite, per_km_length_m
+from harness.suite import LATENCY_NONE, RouteSpec, Suite, load_suite, parse_latency, per_km_length_m
 from harness.sumo.netmap import load_static_map
 from harness.sumo.routing import resolve_route
 from harness.sumo.scenarios import TRIGGER_LEAD_M
@@ -53,6 +53,7 @@ class RouteJob:
     planner_stats_csv: str = ""  # when set (planner process): append this run's planner timing there
     handover: HandoverSchedule | None = None  # DAgger collection: the autopilot takes over at times
     weights_digest: str = ""  # sha256 of the policy's weights file (harness.run.provenance), "" if none
+    latency: str = ""  # planner latency (harness.suite.parse_latency); "" = the suite's ``latency`` key
 
     @property
     def key(self) -> tuple[str, int, str, str]:
@@ -83,10 +84,18 @@ def config_digests(job: RouteJob) -> Digests:
                    policy_kwargs=kwargs_text(job.policy_kwargs))
 
 
+def job_latency(job: RouteJob) -> str:
+    """The latency setting a job runs under (canonical): its own, else its suite's (``none`` by default)."""
+    return parse_latency(job.latency).text if job.latency else _suite(job.suite_path).latency
+
+
 def config_hash(job: RouteJob) -> str:
     """Digest of everything that decides a route run's outcome besides its seed (``--resume`` keys on it)."""
     parts = dict(config_digests(job)) | {"route_id": job.route_id, "policy": job.policy, "mode": job.mode,
                                    "scoring": job.scoring, "harness_version": harness_version()}
+    latency = job_latency(job)
+    if latency != LATENCY_NONE:  # synchronous runs keep the hash they always had
+        parts["latency"] = latency
     return hashlib.sha256(json.dumps(parts, sort_keys=True).encode()).hexdigest()[:DIGEST_CHARS]
 
 
@@ -159,7 +168,7 @@ def execute_job(job: RouteJob, world_factory: Any = None) -> JobResult:
     route = _route(job.suite_path, job.route_id)
     smap, renderer = _map_and_renderer(str(suite.network), str(suite.poly) if suite.poly else None)
     cfg = EpisodeConfig(suite.step_length, suite.plan_every, job.keep_snapshots or bool(job.collect_dir),
-                        job.record_frames, job.handover)
+                        job.record_frames, job.handover, job_latency(job))
     info = route_info(route, suite.name, job.seed)
     criteria = make_criteria(job, spec, route, smap)
     sumo_version = ""
@@ -236,4 +245,5 @@ def make_row(job: RouteJob, suite: Suite, route: Route, log: EpisodeLog, score: 
         success=float(success(status, c, score.outside_route_lanes_m)),
         efficiency=efficiency(criteria.b2d_min_speed.values) if ran and criteria is not None else math.nan,
         smoothness=smoothness(np.asarray(log.ego_track, dtype=np.float64)) if log.ego_track else math.nan,
+        latency=job_latency(job), reproducible=int(parse_latency(job_latency(job)).reproducible),
     )
