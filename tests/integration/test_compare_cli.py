@@ -30,7 +30,7 @@ def runs(suites, tmp_path_factory: pytest.TempPathFactory) -> dict[str, Path]:  
     suite.write_text(yaml.safe_dump(doc, sort_keys=False))
     out = {}
     for policy in ("autopilot", "constant-velocity"):
-        out[policy] = run_suite(RunRequest(str(suite), policy=policy, mode="instant", seeds=SEEDS, workers=0,
+        out[policy] = run_suite(RunRequest(str(suite), policy=policy, mode="instant", seeds=SEEDS, workers=2,
                                            in_process_planner=True, quiet=True, out=folder / policy))
     return out
 
