@@ -10,12 +10,12 @@ import argparse
 import sys
 from collections.abc import Sequence
 
-from harness.commands import bench, bev, build_networks, collect, compare, report, run, suites, train
+from harness.commands import bench, bev, build_networks, collect, compare, replay, report, run, suites, train
 from harness.commands.args import EXIT_BAD_INPUT
 from harness.suite import SuiteError
 
 #: the subcommands, in the order ``--help`` lists them
-COMMANDS = (run, bev, build_networks, collect, compare, report, suites, train, bench)
+COMMANDS = (run, bev, build_networks, collect, compare, report, replay, suites, train, bench)
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -167,7 +167,11 @@ def run_suite(req: RunRequest) -> Path:
         bar.close()
     rows = read_route_rows(out / "routes.csv")
     write_summary(out / "summary.csv", rows, req.intervals)
-    infractions = group_infractions(read_infractions(out / "infractions.csv")) if (out / "infractions.csv").is_file() else {}
+    infraction_rows = read_infractions(out / "infractions.csv") if (out / "infractions.csv").is_file() else []
+    infractions = group_infractions(infraction_rows)
+    from harness.report.replay_commands import write_replay_commands
+
+    write_replay_commands(out, infraction_rows, suite.path)  # one replay command per infractions.csv row
     write_simulation_results(out / "simulation_results.json", rows, infractions, suite.name, len(jobs))
     from harness.report.plots import route_map_path, summary_png
 

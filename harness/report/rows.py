@@ -82,7 +82,8 @@ class RouteRow:
     harness_commit: str = ""  # git commit of the harness source (+dirty), "unknown" outside a checkout
     policy_kwargs: str = ""  # the policy's keyword arguments as JSON (sorted keys)
     latency: str = "none"  # planner latency setting (harness.suite.parse_latency; docs/latency.md)
-    reproducible: int = 1  # 1: the row is the same on every machine; 0: latency ``measured`` (wall-clock timed)
+    reproducible: int = 1  # 1: deterministic (same machine and versions give the same row); 0: latency ``measured``
+    suite_path: str = ""  # the suite YAML the run read (absolute), for replay; "" in older files
 
     def __post_init__(self) -> None:
         _coerce_fields(self)

@@ -52,6 +52,7 @@ class EpisodeConfig:
     record_frames: bool = False  # keep (bev, plan) per planning tick (videos)
     handover: HandoverSchedule | None = None  # DAgger collection: the autopilot takes over at times
     latency: str = LATENCY_NONE  # planner latency (harness.suite.parse_latency; docs/latency.md)
+    stop_s: float | None = None  # [s] replay: end the episode after the tick at this sim time (None: no stop)
 
 
 @dataclass
@@ -160,6 +161,8 @@ class Episode:
         self.pending: _Pending | None = None  # a computed plan not yet in effect (latency only)
         self.direct: tuple[float, float] | None = None  # (steer [rad], accel [m/s^2]) from step_control (gym)
         self.max_ticks = int(math.ceil((route.time_limit_s + TIME_LIMIT_MARGIN_S) / cfg.step_length))
+        if cfg.stop_s is not None:  # replay: no need to drive past the moment of interest
+            self.max_ticks = min(self.max_ticks, int(math.floor(cfg.stop_s / cfg.step_length + 1e-9)) + 1)
         self.switches = None
         if cfg.handover is not None and controlled:
             self.switches = cfg.handover.switch_times(route.time_limit_s + TIME_LIMIT_MARGIN_S)  # [S] [s]

@@ -54,6 +54,7 @@ class RouteJob:
     handover: HandoverSchedule | None = None  # DAgger collection: the autopilot takes over at times
     weights_digest: str = ""  # sha256 of the policy's weights file (harness.run.provenance), "" if none
     latency: str = ""  # planner latency (harness.suite.parse_latency); "" = the suite's ``latency`` key
+    stop_s: float | None = None  # [s] replay: end the episode at this sim time (None: drive the route to its end)
 
     @property
     def key(self) -> tuple[str, int, str, str]:
@@ -168,7 +169,7 @@ def execute_job(job: RouteJob, world_factory: Any = None) -> JobResult:
     route = _route(job.suite_path, job.route_id)
     smap, renderer = _map_and_renderer(str(suite.network), str(suite.poly) if suite.poly else None)
     cfg = EpisodeConfig(suite.step_length, suite.plan_every, job.keep_snapshots or bool(job.collect_dir),
-                        job.record_frames, job.handover, job_latency(job))
+                        job.record_frames, job.handover, job_latency(job), stop_s=job.stop_s)
     info = route_info(route, suite.name, job.seed)
     criteria = make_criteria(job, spec, route, smap)
     sumo_version = ""
@@ -237,7 +238,7 @@ def make_row(job: RouteJob, suite: Suite, route: Route, log: EpisodeLog, score: 
         ticks=log.ticks, sim_time_s=log.sim_time_s, wall_time_s=log.wall_time_s,
         realtime_factor=log.sim_time_s / log.wall_time_s if log.wall_time_s > 0 else math.nan,
         harness_version=harness_version(), sumo_version=sumo_version, config_hash=config_hash(job),
-        **config_digests(job),
+        **config_digests(job), suite_path=str(Path(job.suite_path).resolve()),
         route_index=route.index, reason=log.reason, carla_town=suite.carla_town, route_length_dense_m=route.length_m,
         min_speed=criteria.min_speed.actual_value if ran and criteria is not None else math.nan,
         min_speed_infractions=sum(v < MIN_SPEED_SUCCESS_PCT for v in speed_values),

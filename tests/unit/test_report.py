@@ -110,7 +110,7 @@ NEW_ROUTE_COLUMNS = (
     "route_index", "reason", "carla_town", "route_length_dense_m", "min_speed", "min_speed_infractions",
     "scenario_timeouts", "success", "efficiency", "smoothness",
     "suite_digest", "network_digest", "weights_digest", "harness_commit", "policy_kwargs",
-    "latency", "reproducible",
+    "latency", "reproducible", "suite_path",
 )
 
 
