@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Regenerate results/ci_reference.csv (the CI driving-score regression's reference) when a change
 # to the harness, the suites or the weights is *intended* to change driving. Sixteen seeds: .ci/run pairs its
-# seeds 0-7 with these rows (harness/report/compare.py), and benchmarks/gate_power.py resamples gates from all 16.
+# seeds 0-5 with these rows (harness/report/compare.py), and benchmarks/gate_power.py resamples gates from all 16.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=results/ci_reference_run
