@@ -34,6 +34,7 @@ import xml.etree.ElementTree as ET
 from collections.abc import Mapping, Sequence
 from typing import Any
 
+from harness.metrics.criteria import INFRACTION_KINDS
 from harness.metrics.statuses import (
     DIALECT_LONGEST6,
     DIALECTS,
@@ -52,18 +53,9 @@ from harness.report.summary import PER_KM_COLUMNS, mean_finite, per_km_rates
 
 # ---------------------------------------------------------------- leaderboard constants
 
-#: leaderboard-1.0 RouteRecord.infractions keys, in the leaderboard's order
-LEADERBOARD_INFRACTION_KEYS: tuple[str, ...] = (
-    "collisions_pedestrian",
-    "collisions_vehicle",
-    "collisions_layout",
-    "red_light",
-    "stop_infraction",
-    "outside_route_lanes",
-    "route_dev",
-    "route_timeout",
-    "vehicle_blocked",
-)
+#: leaderboard-1.0 RouteRecord.infractions keys, in the leaderboard's order: our criteria's kinds are named and
+#: ordered after them (tests/unit/test_result_parser_contract.py pins the strings result_parser reads)
+LEADERBOARD_INFRACTION_KEYS: tuple[str, ...] = INFRACTION_KINDS
 
 #: leaderboard-2.0 RouteRecord.infractions keys, in its order (PENALTY_NAME_DICT values, then route_timeout)
 LB20_INFRACTION_KEYS: tuple[str, ...] = (
