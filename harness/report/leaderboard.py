@@ -1,5 +1,8 @@
 """The leaderboard result files: ``simulation_results.json`` and a leaderboard-style ``routes.xml`` (SPEC §8).
 
+One cohesive thing, hence its length: the leaderboard-1.0 and 2.0 record layouts share their message strings,
+scores and global record, and routes.xml names the same routes.
+
 JSON: infraction messages use the exact scenario_runner 0.9.10 / leaderboard-1.0 strings (2.0's for its
 three new kinds), with our world coordinates (x east, y north, SUMO's frame; *not* CARLA's flipped y) and
 ``z=0.0``. Collision ``type=`` uses CARLA-like type ids (``walker.pedestrian.sumo``, ``vehicle.sumo``,

@@ -1,5 +1,7 @@
 """Paired comparison of two runs, B - A, on the same (route, seed) pairs (``futurex-sumo compare A B``).
 
+One cohesive thing, hence its length: pairing and its errors, the rule, and the three outputs (text, CSVs, figure).
+
 The rule is fixed here, before any data (docs/statistics.md):
 
 - **DS is the primary metric.** The verdict reads only the 95 % paired bootstrap interval of

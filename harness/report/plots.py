@@ -1,5 +1,7 @@
 """Report figures (SPEC §8): ``summary.png`` for a run directory and a map PNG per route run.
 
+One cohesive thing, hence its length: every matplotlib figure a run directory or a comparison holds.
+
 matplotlib (Agg) only; no SUMO. ``summary_png`` reads the run's routes.csv and draws every group mean
 with its 95 % interval (``harness.report.intervals``) as error bars; ``paired_differences_png`` draws a
 ``compare`` of two runs; ``route_map_png`` draws the network (``harness.sumo.netmap.load_static_map``, sumolib
