@@ -93,6 +93,7 @@ class GroupIntervals:
     scores: dict[str, Interval]  # "DS", "RC", "IS"
     success_rate: Interval  # [%]
     rates: dict[str, Interval]  # summary per-km column (Ped ... Block, OR) -> interval
+    bench2drive: dict[str, Interval]  # "efficiency" [%], "smoothness" [0-1]: mean over the rows where finite
     n_rows: int
     n_routes: int
     seeds_per_route: tuple[int, int]  # (fewest, most) seeds of a route
@@ -155,6 +156,7 @@ def group_intervals(rows: Sequence[RouteRow], design: Design = DEFAULT_DESIGN) -
         scores={name: _score_interval(rows, name, design) for name in ("DS", "RC", "IS")},
         success_rate=_success(rows, design),
         rates=rates,
+        bench2drive={name: _score_interval(rows, name, design) for name in ("efficiency", "smoothness")},
         n_rows=len(rows),
         n_routes=len(per_route),
         seeds_per_route=(min(per_route.values(), default=0), max(per_route.values(), default=0)),

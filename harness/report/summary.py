@@ -20,7 +20,7 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 
-from harness.metrics.stats import Design, bootstrap_mean
+from harness.metrics.stats import Design
 from harness.report.csv_files import PathLike, encode_csv_line, read_csv_records, write_atomic
 from harness.report.intervals import DEFAULT_DESIGN, DESIGNS, LEVEL, check_design, group_intervals
 from harness.report.rows import RouteRow, km_driven
@@ -91,15 +91,8 @@ def _interval_columns(rows: Sequence[RouteRow], design: Design) -> dict[str, flo
     for name, interval in iv.rates.items():
         rec[f"{name}_low"], rec[f"{name}_high"] = interval.low, interval.high
     rec["interval_note"] = iv.note
-    for name in ("efficiency", "smoothness"):  # Bench2Drive's, per route run (harness.metrics.bench2drive)
-        ordered = sorted(rows, key=lambda r: (r.route_id, r.seed))  # finishing order must not change the bootstrap
-        pairs = [(getattr(r, name, math.nan), r.route_id) for r in ordered]
-        pairs = [(v, g) for v, g in pairs if math.isfinite(v)]
-        if pairs:
-            b2d = bootstrap_mean([v for v, _ in pairs], [g for _, g in pairs], design=design)
-            rec[name], rec[f"{name}_low"], rec[f"{name}_high"] = b2d.estimate, b2d.low, b2d.high
-        else:
-            rec[name] = rec[f"{name}_low"] = rec[f"{name}_high"] = math.nan
+    for name, interval in iv.bench2drive.items():  # Bench2Drive's, per route run (harness.metrics.bench2drive)
+        rec[name], rec[f"{name}_low"], rec[f"{name}_high"] = interval.estimate, interval.low, interval.high
     return rec
 
 

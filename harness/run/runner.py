@@ -214,12 +214,6 @@ def run_jobs_ray(jobs: list[RouteJob], on_result: Callable[[RouteJob, JobResult]
             ray.shutdown()
 
 
-def completed_keys(routes_csv: Path) -> set[tuple[str, int, str, str]]:
-    if not routes_csv.is_file():
-        return set()
-    return {run_key(r) for r in read_route_rows(routes_csv)}
-
-
 def write_result(out: Path, res: JobResult) -> None:
     """Append one finished route run: its row and its infractions."""
     rows = [InfractionRow.from_event(res.row.route_id, res.row.seed, e, p) for e, p in zip(res.events, res.penalties)]
