@@ -123,12 +123,12 @@ def table_markdown(rows: list[RouteRow]) -> str:
 
 
 def latency_table(calls: int) -> tuple[list[dict[str, object]], str]:
-    """FutureX planner latency per mode [ms] (harness.commands.bench.bench_planner) -> (CSV rows, markdown)."""
+    """FutureX planner latency per mode [ms] (policies.futurex.latency.forward_latency_ms) -> (CSV rows, markdown)."""
     import numpy as np
 
-    from harness.commands.bench import bench_planner
+    from policies.futurex.latency import forward_latency_ms
 
-    ms = bench_planner(calls)
+    ms = forward_latency_ms(calls)
     base = float(np.median(ms["planner_instant"]))
     names = {"planner_instant": ("Instant", 2), "planner_thinking_k2": ("Thinking", 2),
              "planner_thinking_k4": ("Thinking", 4)}

@@ -46,6 +46,9 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
 
 DEFAULT_SUITE = "town05_like"
 COMPONENTS = ("sim_step", "snapshot", "bev", "criteria", "control", "tick_total")
+# tick_total renders the BEV on every tick (the cost of a planner asked at 20 Hz); an episode renders it only on
+# the ticks the planner is asked (the suite's plan_every), which tick_episode_mean counts
+EPISODE_TICK = "tick_episode_mean"
 
 
 def _machine() -> dict[str, str]:
@@ -164,6 +167,16 @@ def _peak_rss_mb() -> tuple[float, float]:
             resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024.0)
 
 
+def _episode_tick_row(times: dict[str, np.ndarray], plan_every: int) -> dict[str, object]:
+    """Mean tick [ms] as an episode runs it: the BEV only on every ``plan_every``-th tick (its median column holds
+    the mean, its p95 the tick_total p95 of the ticks that render)."""
+    total = times["tick_total"]  # [N] [ms] BEV included on every tick
+    renders = np.arange(len(total)) % max(plan_every, 1) == 0  # [N] ticks on which the planner is asked
+    episode = total - np.where(renders, 0.0, times["bev"])  # [N] [ms]
+    return {"component": EPISODE_TICK, "median_ms": round(float(episode.mean()), 4),
+            "p95_ms": round(float(np.percentile(total[renders], 95)), 4)}
+
+
 def _stats_row(name: str, ms: np.ndarray) -> dict[str, object]:
     return {"component": name, "median_ms": round(float(np.median(ms)), 4), "p95_ms": round(float(np.percentile(ms, 95)), 4)}
 
@@ -179,6 +192,8 @@ def main(args: argparse.Namespace) -> int:
     print(f"suite {routes}, {args.vehicles} background vehicles, {args.pedestrians} pedestrians, "
           f"{len(times['tick_total'])} ticks")
     rows = [_stats_row(name, times[name]) for name in COMPONENTS]
+    plan_every = load_suite(routes).plan_every
+    rows.append(_episode_tick_row(times, plan_every))
     if not args.ticks_only:
         from policies.futurex.latency import forward_latency_ms  # torch, only for this part
 
@@ -188,7 +203,8 @@ def main(args: argparse.Namespace) -> int:
     for r in rows:
         print(f"{r['component']:<24} {r['median_ms']:>10.3f} {r['p95_ms']:>8.3f}")
     rtf = 0.05e3 / float(np.median(times["tick_total"]))
-    print(f"harness real-time factor without planner: {rtf:.1f}x (20 Hz ticks, one core)")
+    print(f"harness real-time factor without planner: {rtf:.1f}x (20 Hz ticks, BEV every tick, one core); "
+          f"{0.05e3 / float(rows[-1]['median_ms']):.1f}x with the BEV every {plan_every} ticks as an episode renders it")
     scaling: list[dict[str, object]] = []
     loop: list[dict[str, object]] = []
     if not args.ticks_only:

@@ -55,6 +55,10 @@ SUMO_THREAD_RNGS = 1024
 # factor, drawn from its slot's stream (traffic.py). SUMO's default is 0.2.
 SUMO_PED_DAWDLING = 0.0
 SUMO_COLLISION_SLACK_M = 1.0  # [m] a SUMO-reported ego collision needs the two boxes' circles this close
+# moveToXY searches lanes within this radius of the moved ego (SUMO's default 100 m). The route ends at 30 m from
+# its route (InRouteTest), so the lane SUMO maps the ego to always lies well inside 50 m, and the smaller search
+# costs 0.06 ms a tick instead of 0.13 (town05_like; rows bit-identical, benchmarks/bench results in the README).
+SUMO_MOVE_MATCH_RADIUS_M = 50.0
 
 
 def _sumo_binary() -> str:
@@ -264,7 +268,8 @@ class World:
 
     def _move_ego(self, s: EgoState) -> None:
         fx, fy = front_from_centre(s.x, s.y, s.yaw, s.length)
-        self.sim.vehicle.moveToXY(EGO_ID, "", -1, fx, fy, sumo_angle_from_yaw(s.yaw), keepRoute=2)
+        self.sim.vehicle.moveToXY(EGO_ID, "", -1, fx, fy, sumo_angle_from_yaw(s.yaw), keepRoute=2,
+                                  matchThreshold=SUMO_MOVE_MATCH_RADIUS_M)
 
     def apply_ego(self, s: EgoState) -> None:
         """Place the controlled ego for the next step (SPEC §6)."""
