@@ -20,6 +20,8 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--data-root", dest="data_root", default=None)
     p.add_argument("--device", default=None, help="cpu (default) or cuda")
     p.add_argument("--seed", type=int, default=None)
+    p.add_argument("--resume", action="store_true",
+                   help="continue after the last finished epoch of an interrupted run of the same config")
 
 
 def main(args: argparse.Namespace) -> int:

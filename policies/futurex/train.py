@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import csv
 import dataclasses
+import json
 import sys
 import time
 from dataclasses import dataclass, field
@@ -241,8 +242,59 @@ def _plot(csv_path: Path, png_path: Path) -> None:
     plt.close(fig)
 
 
-def train(cfg: TrainConfig) -> Path:
-    """Train, checkpoint every epoch, ship the last epoch to weights_dir; returns the shipped .pt."""
+RESUME_FORMAT = "futurex-train-resume-v1"
+
+
+def _resume_paths(cfg: TrainConfig) -> tuple[Path, Path]:
+    """(optimizer + torch RNG state .pt, JSON of epoch / rows / numpy RNG / minutes) written after every epoch."""
+    base = Path(cfg.out_dir) / f"{cfg.name}_resume"
+    return base.with_suffix(".pt"), base.with_suffix(".json")
+
+
+def _save_resume(cfg: TrainConfig, opt: torch.optim.Optimizer, rng: np.random.Generator, epoch: int,
+                 rows: list[dict[str, float]], minutes: float) -> None:
+    """What ``train(resume=True)`` needs to continue after ``epoch`` exactly as an unbroken run would."""
+    pt, js = _resume_paths(cfg)
+    tmp = pt.with_suffix(".pt.tmp")
+    torch.save({"opt": opt.state_dict(), "torch_rng": torch.get_rng_state()}, tmp)
+    tmp.replace(pt)
+    state = {"format": RESUME_FORMAT, "epoch": epoch, "rows": rows, "minutes": minutes,
+             "np_rng": rng.bit_generator.state, "train_config": dataclasses.asdict(cfg)}
+    tmp = js.with_suffix(".json.tmp")
+    tmp.write_text(json.dumps(state, indent=1, default=str) + "\n")
+    tmp.replace(js)
+
+
+def _load_resume(cfg: TrainConfig, model: FutureX, opt: torch.optim.Optimizer,
+                 rng: np.random.Generator) -> tuple[int, list[dict[str, float]], float]:
+    """Restore model, optimizer and RNGs from the last finished epoch -> (epoch, rows, minutes); (0, [], 0) if none."""
+    pt, js = _resume_paths(cfg)
+    if not (pt.is_file() and js.is_file()):
+        return 0, [], 0.0
+    state = json.loads(js.read_text())
+    if state.get("format") != RESUME_FORMAT:
+        raise ValueError(f"{js}: field 'format' is {state.get('format')!r}, expected {RESUME_FORMAT!r}")
+    saved = dict(state["train_config"])
+    now = json.loads(json.dumps(dataclasses.asdict(cfg), default=str))
+    differ = sorted(k for k in now if k not in ("epochs", "max_minutes") and saved.get(k) != now[k])
+    if differ:
+        raise ValueError(f"{js}: cannot resume, the train config differs in {differ} "
+                         "(delete the resume files to start over)")
+    epoch = int(state["epoch"])
+    weights, _, _ = load_checkpoint(Path(cfg.out_dir) / f"{cfg.name}_epoch{epoch}.pt")
+    model.load_state_dict(weights.state_dict())
+    blob = torch.load(pt, map_location="cpu", weights_only=True)
+    opt.load_state_dict(blob["opt"])
+    torch.set_rng_state(blob["torch_rng"])
+    rng.bit_generator.state = state["np_rng"]
+    return epoch, list(state["rows"]), float(state["minutes"])
+
+
+def train(cfg: TrainConfig, resume: bool = False) -> Path:
+    """Train, checkpoint every epoch, ship the best epoch to weights_dir; returns the shipped .pt.
+
+    ``resume``: continue after the last finished epoch of an interrupted run of the same config
+    (``<out_dir>/<name>_resume.{pt,json}``); the result equals an unbroken run's on the same machine."""
     torch.manual_seed(cfg.seed)
     rng = np.random.default_rng(cfg.seed)
     torch.set_num_threads(cfg.threads)
@@ -264,11 +316,18 @@ def train(cfg: TrainConfig) -> Path:
         extra = data.episode_root[data.episode[train_idx]] > 0
     print(f"{cfg.name}: {len(train_idx)} train ({int(extra.sum())} from extra roots) / {len(val_idx)} val samples, "
           f"{sum(p.numel() for p in model.parameters())} parameters", file=sys.stderr)
-    t0 = time.perf_counter()
     rows: list[dict[str, float]] = []
+    done, minutes0 = 0, 0.0
+    if resume:
+        done, rows, minutes0 = _load_resume(cfg, model, opt, rng)
+        if done:
+            print(f"{cfg.name}: resuming after epoch {done} ({minutes0:.1f} min so far)", file=sys.stderr)
+    t0 = time.perf_counter() - 60.0 * minutes0
     from tqdm import tqdm
 
-    for epoch in range(1, cfg.epochs + 1):
+    if done and (done >= cfg.epochs or minutes0 > cfg.max_minutes):
+        return ship_best(cfg, rows)
+    for epoch in range(done + 1, cfg.epochs + 1):
         if cfg.extra_share > 0.0:
             n_extra = int(round(cfg.extra_share * cfg.samples_per_epoch))
             perm = rng.permutation(np.concatenate([
@@ -320,6 +379,7 @@ def train(cfg: TrainConfig) -> Path:
                                       "train_samples": int(len(train_idx)), "val_samples": int(len(val_idx))},
                     "epochs": epoch, "train_config": dataclasses.asdict(cfg)}
         save_checkpoint(out_dir / f"{cfg.name}_epoch{epoch}.pt", model, model_cfg, manifest)
+        _save_resume(cfg, opt, rng, epoch, rows, minutes)
         print(f"epoch {epoch}: " + ", ".join(f"{k}={v:.4g}" for k, v in row.items() if isinstance(v, float)),
               file=sys.stderr)
         if minutes > cfg.max_minutes:
@@ -352,6 +412,6 @@ def train_command(args: Any) -> int:
     cfg = load_train_config(args.config, overrides)
     if getattr(args, "k", None):
         cfg = dataclasses.replace(cfg, model=cfg.model | {"segments": int(args.k)})
-    path = train(cfg)
+    path = train(cfg, resume=bool(getattr(args, "resume", False)))
     print(f"shipped {path}")
     return 0
