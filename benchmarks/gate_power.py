@@ -23,7 +23,8 @@ from pathlib import Path
 
 import numpy as np
 
-from harness.metrics.stats import binomial_proportion, bootstrap_mean
+from harness.metrics.bootstrap import bootstrap_mean
+from harness.metrics.exact_intervals import binomial_proportion
 from harness.report.compare import compare_rows
 from harness.report.rows import RouteRow, read_route_rows
 

@@ -6,7 +6,7 @@ Reads the paper table's combined routes.csv (one cell per suite x policy x mode;
 tagged ``<policy>@<weights>``) and prints, as Markdown:
 
 1. per cell: mean DS, its 95 % routes-fixed interval, the pooled within-route seed SD of DS and the
-   seeds per route a +-5 / +-10 DS routes-fixed interval needs (``stats.seeds_needed``);
+   seeds per route a +-5 / +-10 DS routes-fixed interval needs (``power.seeds_needed``);
 2. per town, the paper's differences with the default (round-2 DAgger) weights, FutureX-All - LTF,
    FutureX-Auto - LTF, Thinking - Instant and Auto - All, paired by (route, seed) exactly as
    ``futurex-sumo compare`` pairs them: ΔDS with its routes-fixed and routes-sampled 95 % intervals,
@@ -26,7 +26,8 @@ from pathlib import Path
 
 import numpy as np
 
-from harness.metrics.stats import bootstrap_mean, seeds_needed
+from harness.metrics.bootstrap import bootstrap_mean
+from harness.metrics.power import seeds_needed
 from harness.report.csv_files import encode_csv_line, write_atomic
 from harness.report.paired import compare_paired, pair_runs
 from harness.report.rows import ROUTE_CSV_HEADER, RouteRow, read_route_rows

@@ -10,7 +10,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from harness.metrics.stats import Design
+from harness.metrics.design import Design
 from harness.report.intervals import DEFAULT_DESIGN, DESIGNS, check_design, summary_text
 from harness.report.rows import RouteRow, read_route_rows
 from harness.report.summary import recorded_design, write_summary

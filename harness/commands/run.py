@@ -12,7 +12,7 @@ from pathlib import Path
 from typing import Any
 
 from harness.commands.args import policy_arg, seeds_list
-from harness.metrics.stats import Design
+from harness.metrics.design import Design
 from harness.report.intervals import DEFAULT_DESIGN, DESIGNS, check_design, summary_text
 from harness.report.leaderboard import write_routes_xml, write_simulation_results
 from harness.report.rows import RouteRow, group_infractions, read_infractions, read_route_rows

@@ -30,7 +30,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from harness.metrics.stats import bootstrap_mean, holm, poisson_rate_comparison_pvalue, sign_flip_pvalue
+from harness.metrics.bootstrap import bootstrap_mean
+from harness.metrics.significance import holm, poisson_rate_comparison_pvalue, sign_flip_pvalue
 from harness.metrics.statuses import STATUS_AGENT_CRASHED, STATUS_AGENT_SETUP, STATUS_SIMULATION_CRASHED
 from harness.report.paired import Pair, PairingError, check_same_benchmark, listing
 from harness.report.rows import RouteRow, km_driven

@@ -1,7 +1,7 @@
 """95 % intervals on the numbers of a run's summary (summary.csv, summary.png, the text after ``run``).
 
 One ``GroupIntervals`` per suite x policy x mode x scoring group of route runs, computed by
-``group_intervals`` with the statistics of ``harness.metrics.stats`` (docs/statistics.md):
+``group_intervals`` with the statistics of ``harness.metrics`` (``bootstrap``, ``exact_intervals``; docs/statistics.md):
 
 - DS, RC, IS: bootstrap of the plain mean over rows (the leaderboard's average) under the
   chosen ``Design``; ``routes-fixed`` (default) resamples seeds within each route,
@@ -26,14 +26,9 @@ from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import get_args
 
-from harness.metrics.stats import (
-    Design,
-    Interval,
-    binomial_proportion,
-    bootstrap_mean,
-    bootstrap_ratio,
-    poisson_rate,
-)
+from harness.metrics.bootstrap import bootstrap_mean, bootstrap_ratio
+from harness.metrics.design import Design, Interval
+from harness.metrics.exact_intervals import binomial_proportion, poisson_rate
 from harness.metrics.statuses import STATUS_COMPLETED, STATUS_PERFECT
 from harness.report.rows import RouteRow, km_driven
 

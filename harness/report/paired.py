@@ -30,21 +30,14 @@ from pathlib import Path
 
 import numpy as np
 
-from harness.metrics.stats import (
-    Design,
-    Interval,
-    Verdict,
-    bootstrap_mean,
-    correlation,
-    detectable_from_se,
+from harness.metrics.bootstrap import bootstrap_mean, paired_ratio_difference, unpaired_ratio_difference
+from harness.metrics.design import Design, Interval, Verdict
+from harness.metrics.power import correlation, detectable_from_se, min_detectable_difference, standard_error
+from harness.metrics.significance import (
     holm,
-    min_detectable_difference,
-    paired_ratio_difference,
     paired_ratio_pvalue,
     sign_flip_pvalue,
-    standard_error,
     stratified_permutation_pvalue,
-    unpaired_ratio_difference,
     verdict,
 )
 from harness.report.csv_files import PathLike, encode_csv_line, write_atomic

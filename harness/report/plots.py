@@ -17,7 +17,7 @@ from typing import Any
 
 import numpy as np
 
-from harness.metrics.stats import Design, Interval
+from harness.metrics.design import Design, Interval
 from harness.metrics.statuses import STATUS_COMPLETED, STATUS_PERFECT
 from harness.report.intervals import (
     DEFAULT_DESIGN,

@@ -20,7 +20,7 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 
-from harness.metrics.stats import Design
+from harness.metrics.design import Design
 from harness.report.csv_files import PathLike, encode_csv_line, read_csv_records, write_atomic
 from harness.report.intervals import DEFAULT_DESIGN, DESIGNS, LEVEL, check_design, group_intervals
 from harness.report.rows import RouteRow, km_driven

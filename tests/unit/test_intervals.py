@@ -10,7 +10,8 @@ import pytest
 
 from harness.cli import main as cli_main
 from harness.commands.run import _print_summary
-from harness.metrics.stats import binomial_proportion, bootstrap_mean, poisson_rate
+from harness.metrics.bootstrap import bootstrap_mean
+from harness.metrics.exact_intervals import binomial_proportion, poisson_rate
 from harness.report.csv_files import read_csv_records
 from harness.report.intervals import COUNT_RATE_COLUMNS, group_intervals, route_success
 from harness.report.rows import RouteRow, append_route_row
