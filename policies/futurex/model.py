@@ -42,7 +42,9 @@ class FutureXConfig:
     bev_size: int = 128  # [px] H = W of the BEV
     token_dim: int = 128  # C, width of every latent token
     grid: int = 8  # BEV tokens per side (grid² of the L tokens)
-    enc_widths: tuple[int, ...] = (16, 32, 64)  # conv widths of the stride-2 stages before the last (→ C)
+    enc_widths: tuple[int, ...] = (16, 32, 64)  # conv widths of the stages before the last (→ C); the first is the stem
+    stem_kernel: int = 5  # [px] kernel of the stem conv (the first stage), padding (kernel − stride + 1) // 2
+    stem_stride: int = 2  # [px] its stride; every later stage is a 3 × 3 stride-2 conv
     n_encoder_layers: int = 1  # Transformer layers mixing the L tokens inside f
     horizon: int = 8  # T waypoints at 0.5 s
     segments: int = 2  # K CoT segments (N = T / K waypoints each); 2 or 4
@@ -74,9 +76,12 @@ class FutureXConfig:
                 raise ValueError(f"FutureXConfig.{name} must be > 0, got {getattr(self, name)}")
         if not self.enc_widths or min(self.enc_widths) <= 0:
             raise ValueError(f"FutureXConfig.enc_widths must be positive widths, got {self.enc_widths}")
-        if self.bev_size >> (len(self.enc_widths) + 1) < self.grid:
-            raise ValueError(f"FutureXConfig: bev_size {self.bev_size} px halved {len(self.enc_widths) + 1} times "
-                             f"is smaller than grid {self.grid}")
+        if self.stem_kernel < 1 or self.stem_stride < 1 or self.stem_stride > self.stem_kernel:
+            raise ValueError(f"FutureXConfig: stem_kernel {self.stem_kernel} / stem_stride {self.stem_stride} must be "
+                             "positive with stride <= kernel")
+        if (self.bev_size // self.stem_stride) >> len(self.enc_widths) < self.grid:
+            raise ValueError(f"FutureXConfig: bev_size {self.bev_size} px through the stem (stride {self.stem_stride}) "
+                             f"and {len(self.enc_widths)} stride-2 stages is smaller than grid {self.grid}")
         if not 0.0 <= self.dropout < 1.0:
             raise ValueError(f"FutureXConfig.dropout must be in [0, 1), got {self.dropout}")
 
@@ -141,7 +146,11 @@ class SceneEncoder(nn.Module):
         widths = (cfg.bev_channels, *cfg.enc_widths, cfg.token_dim)
         convs: list[nn.Module] = []
         for i, (cin, cout) in enumerate(zip(widths[:-1], widths[1:])):
-            convs.append(nn.Conv2d(cin, cout, 5 if i == 0 else 3, stride=2, padding=2 if i == 0 else 1))
+            if i == 0:  # the stem; the default 5 × 5 / 2 / padding 2 is the shipped checkpoints' layer
+                pad = (cfg.stem_kernel - cfg.stem_stride + 1) // 2
+                convs.append(nn.Conv2d(cin, cout, cfg.stem_kernel, stride=cfg.stem_stride, padding=pad))
+            else:
+                convs.append(nn.Conv2d(cin, cout, 3, stride=2, padding=1))
             if i < len(widths) - 2:
                 convs.append(nn.ReLU(inplace=True))
         self.cnn = nn.Sequential(*convs)  # [B, C_in, H, W] -> [B, C, H/2^S, W/2^S]; cnn[0] sees bev / 255

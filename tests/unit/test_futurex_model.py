@@ -377,3 +377,24 @@ def test_default_weights_of_k2_and_ltf_are_the_dagger_fine_tunes() -> None:
     assert default_weights("ltf").stem == "ltf_dagger2"
     with pytest.raises(ValueError, match="k=3"):
         default_weights("futurex", 3)
+
+
+def test_patchify_stem_gives_the_token_grid_without_pooling() -> None:
+    cfg = FutureXConfig(stem_kernel=4, stem_stride=4, enc_widths=(32, 64))
+    model = FutureX(cfg).eval()
+    bev = torch.zeros(1, cfg.bev_channels, cfg.bev_size, cfg.bev_size, dtype=torch.uint8)
+    grid = model.encoder.cnn(bev.float())  # [1, C, G, G]: 128 px / 4 / 2 / 2 = 8
+    assert tuple(grid.shape) == (1, cfg.token_dim, cfg.grid, cfg.grid)
+    assert model.encoder.cnn[0].padding == (0, 0)
+
+
+def test_default_stem_is_the_shipped_5x5_stride_2_layer() -> None:
+    stem = FutureX(FutureXConfig()).encoder.cnn[0]
+    assert (stem.kernel_size, stem.stride, stem.padding) == ((5, 5), (2, 2), (2, 2))
+
+
+@pytest.mark.parametrize("kw", [{"stem_stride": 8, "stem_kernel": 4}, {"stem_kernel": 0},
+                                {"stem_kernel": 4, "stem_stride": 4, "enc_widths": (32, 64, 64)}])
+def test_bad_stem_config_is_refused(kw: dict[str, object]) -> None:
+    with pytest.raises(ValueError, match="stem|grid"):
+        FutureXConfig(**kw)  # type: ignore[arg-type]
