@@ -189,9 +189,13 @@ def build_arrays(cfg: DataConfig, episodes: Sequence[Path] | None = None, progre
                          np.concatenate(ep_idx), keys, channels=len(CHANNELS), label_ok=cat("label_ok"))
 
 
-def split_by_route(data: DatasetArrays, val_fraction: float, seed: int) -> tuple[np.ndarray, np.ndarray]:
-    """Frame indices (valid only) of train / validation, split by route (all seeds of a route together)."""
-    routes = sorted(set(data.route_key))
+def split_by_route(data: DatasetArrays, val_fraction: float, seed: int,
+                   routes: Sequence[str] | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """Frame indices (valid only) of train / validation, split by route (all seeds of a route together).
+
+    ``routes``: the route keys the held-out ones are drawn from (default every route of ``data``); pass the
+    expert root's own routes so that later roots (DAgger rounds) never change which routes are held out."""
+    routes = sorted(set(data.route_key) if routes is None else set(routes))
     rng = np.random.default_rng(seed)
     n_val = max(1, int(round(val_fraction * len(routes)))) if len(routes) > 1 else 0
     val_routes = set(rng.permutation(routes)[:n_val].tolist())

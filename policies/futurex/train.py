@@ -302,7 +302,11 @@ def train(cfg: TrainConfig, resume: bool = False) -> Path:
     data = cached_arrays(cfg)
     model_cfg = FutureXConfig.from_dict(cfg.model | {"world_model": cfg.kind == "futurex"})
     model = _init_model(cfg, model_cfg, device)
-    train_idx, val_idx = split_by_route(data, cfg.val_fraction, cfg.seed)
+    expert_routes = (None if data.episode_root is None else
+                     [k for k, r in zip(data.route_key, data.episode_root.tolist(), strict=True) if r == 0])
+    train_idx, val_idx = split_by_route(data, cfg.val_fraction, cfg.seed, expert_routes)
+    if data.episode_root is not None:  # one validation set across DAgger rounds: the expert's own frames of the
+        val_idx = val_idx[data.episode_root[data.episode[val_idx]] == 0]  # held-out routes (never trained on)
     if cfg.keep_standing < 1.0:
         train_idx = thin_standing(data, train_idx, cfg.keep_standing, cfg.seed)
     val_idx = val_idx[:: max(1, len(val_idx) // cfg.max_val_samples)]

@@ -193,6 +193,16 @@ def test_split_puts_every_seed_of_a_route_on_one_side(seed: int) -> None:
         assert set(np.flatnonzero((route_of == r) & data.valid)) <= set(val.tolist())
 
 
+def test_held_out_routes_drawn_from_a_given_pool_ignore_routes_added_later() -> None:
+    expert = [f"ci/r{i}" for i in range(6)]
+    _, val_a = D.split_by_route(_dataset(expert), 0.34, 0)
+    grown = _dataset(expert + ["ci/r9", "ci/r10"])  # a later root (a DAgger round) adds two routes
+    _, val_b = D.split_by_route(grown, 0.34, 0, routes=expert)
+    routes_a = set(np.array(_dataset(expert).route_key)[_dataset(expert).episode][val_a])
+    routes_b = set(np.array(grown.route_key)[grown.episode][val_b])
+    assert routes_a == routes_b
+
+
 def test_split_of_one_route_keeps_it_for_training() -> None:
     train, val = D.split_by_route(_dataset(["ci/r0", "ci/r0"]), 0.15, 0)
     assert len(val) == 0 and len(train) == 16
