@@ -40,13 +40,27 @@ def wrap_angle(a: Tensor) -> Tensor:
     return torch.remainder(a + math.pi, 2.0 * math.pi) - math.pi
 
 
-def traj_l1(w: Tensor, w_gt: Tensor) -> Tensor:
-    """Per-sample L1 error [B]: mean over T × 3 of |w − w_gt|, heading difference wrapped."""
+def traj_l1(w: Tensor, w_gt: Tensor, pose_weights: Tensor | None = None) -> Tensor:
+    """Per-sample L1 error [B]: mean over T × 3 of |w − w_gt|, heading difference wrapped.
+
+    ``pose_weights`` [T] (mean 1, see ``pose_weight_tensor``) weighs the T poses; None weighs them alike (SPEC)."""
     if w.shape != w_gt.shape or w.shape[-1] != 3:
         raise ValueError(f"traj_l1: expected two [B, T, 3] trajectories, got {tuple(w.shape)} and {tuple(w_gt.shape)}")
     diff = w - w_gt  # [B, T, 3]
-    diff = torch.cat([diff[..., :2], wrap_angle(diff[..., 2:])], dim=-1)  # [B, T, 3]
-    return diff.abs().mean(dim=(1, 2))  # [B]
+    diff = torch.cat([diff[..., :2], wrap_angle(diff[..., 2:])], dim=-1).abs()  # [B, T, 3]
+    if pose_weights is not None:
+        diff = diff * pose_weights.to(diff)[None, :, None]
+    return diff.mean(dim=(1, 2))  # [B]
+
+
+def pose_weight_tensor(weights: Sequence[float], horizon: int) -> Tensor | None:
+    """Per-pose weights [T] scaled to mean 1 (so the loss keeps its scale), or None for ``()``."""
+    if not weights:
+        return None
+    if len(weights) != horizon or min(weights) < 0 or sum(weights) <= 0:
+        raise ValueError(f"pose weights must be {horizon} non-negative numbers with a positive sum, got {list(weights)}")
+    t = torch.tensor([float(x) for x in weights], dtype=torch.float32)  # [T]
+    return t / t.mean()
 
 
 def improvement_ratio(e_init: Tensor, e_ref: Tensor, eps: float = EPS) -> Tensor:
@@ -80,6 +94,51 @@ def latent_loss(z_pred: Sequence[Tensor], z_targets: Sequence[Tensor]) -> Tensor
     return torch.stack(terms).mean()
 
 
+def latent_nmse(z_pred: Sequence[Tensor], z_targets: Sequence[Tensor], total_var: Sequence[float]) -> Tensor:
+    """Scale-free L_lat (a deviation from SPEC §10, issue 13): (1/K) Σ_k mean_B ||ẑ^(k) − z^(k)||² / V_k.
+
+    V_k is the targets' total variance Σ_d Var(ẑ_d) (a running estimate, ``LatentStats``), so predicting
+    the targets' mean scores 1 whatever the latents' scale, and a collapsing latent cannot make it small."""
+    if not (len(z_pred) == len(z_targets) == len(total_var)) or not z_pred:
+        raise ValueError(f"latent_nmse: {len(z_pred)} predictions, {len(z_targets)} targets, {len(total_var)} variances")
+    terms = [(zp - zt.detach()).pow(2).flatten(1).sum(1).mean() / max(float(v), 1e-6)
+             for zp, zt, v in zip(z_pred, z_targets, total_var)]
+    return torch.stack(terms).mean()
+
+
+class LatentStats:
+    """Running (exponential) per-entry mean and variance of each segment's latent targets [L, C]."""
+
+    def __init__(self, segments: int, decay: float = 0.99) -> None:
+        self.decay = decay
+        self.mean: list[Tensor | None] = [None] * segments  # K × [L, C]
+        self.var: list[Tensor | None] = [None] * segments
+
+    def update(self, z_targets: Sequence[Tensor]) -> list[float]:
+        """Fold in a batch of targets K × [B, L, C]; returns each segment's total variance V_k."""
+        out = []
+        for k, t in enumerate(z_targets):
+            t = t.detach().float()
+            m, v = t.mean(0), t.var(0, unbiased=False)  # [L, C]
+            old_m, old_v = self.mean[k], self.var[k]
+            if old_m is None or old_v is None:
+                self.mean[k], self.var[k] = m, v
+            else:
+                new_m = self.decay * old_m + (1.0 - self.decay) * m
+                self.var[k] = self.decay * old_v + (1.0 - self.decay) * (v + (m - new_m) ** 2)
+                self.mean[k] = new_m
+            var = self.var[k]
+            assert var is not None
+            out.append(float(var.sum()))
+        return out
+
+    def state_dict(self) -> dict[str, list[Tensor | None]]:
+        return {"mean": list(self.mean), "var": list(self.var)}
+
+    def load_state_dict(self, state: dict[str, list[Tensor | None]]) -> None:
+        self.mean, self.var = list(state["mean"]), list(state["var"])
+
+
 def auto_loss(d_logit: Tensor, g: Tensor) -> Tensor:
     """L_auto = mean_B BCE(sigmoid(d_logit), g), computed from the logit for stability."""
     return F.binary_cross_entropy_with_logits(d_logit, g.detach())
@@ -87,23 +146,32 @@ def auto_loss(d_logit: Tensor, g: Tensor) -> Tensor:
 
 def futurex_loss(out: FutureXOutput, w_gt: Tensor, z_targets: Sequence[Tensor], *, alpha: float = ALPHA,
                  lambda_lat: float = LAMBDA_LAT, lambda_auto: float = LAMBDA_AUTO,
-                 ref_weight_min: float = 0.0) -> tuple[Tensor, dict[str, float]]:
+                 ref_weight_min: float = 0.0, z_pred: Sequence[Tensor] | None = None,
+                 target_var: Sequence[float] | None = None, decouple_refine: bool = False,
+                 pose_weights: Tensor | None = None) -> tuple[Tensor, dict[str, float]]:
     """Total L_traj + λ1·L_lat + λ2·L_auto of a ``thinking`` forward pass.
 
     ``w_gt`` [B, T, 3] expert trajectory; ``z_targets`` K × [B, L, C] encoder latents of the real
     BEV k·N·0.5 s later (k = 1..K). Returns (total, parts) with parts as floats for logging.
-    ``ref_weight_min`` > 0 departs from SPEC §10 (see the module docstring); keep 0 unless warming up.
+    The defaults are SPEC §10. Deviations (issue 13, docs/research/world_model_diagnosis.md):
+    ``ref_weight_min`` > 0 (see the module docstring); ``z_pred`` supervises these K × [B, L, C] latents
+    instead of the forward pass's own rollout (e.g. W rolled out on the expert's plan); ``target_var``
+    (the targets' total variances V_k) makes L_lat the scale-free ``latent_nmse``; ``decouple_refine``
+    scores w_ref as w.detach() + offsets, so e_ref trains S only and π learns from e_init on every row
+    (L_traj = mean(e_init) + mean(g·e_ref)); ``pose_weights`` [T] weighs the poses of every L1.
     """
     if out.w_ref is None or out.d_logit is None or len(out.z_chain) == 0:
         raise ValueError("futurex_loss needs a 'thinking' forward pass of FutureX (w_ref, z_chain, d_logit)")
     if not bool(out.refined.all()):
         raise ValueError("futurex_loss needs every row refined: run the model in mode 'thinking' for training")
-    e_init = traj_l1(out.w, w_gt)  # [B]
-    e_ref = traj_l1(out.w_ref, w_gt)  # [B]
+    w_ref = out.w.detach() + (out.w_ref - out.w) if decouple_refine else out.w_ref  # [B, T, 3]
+    e_init = traj_l1(out.w, w_gt, pose_weights)  # [B]
+    e_ref = traj_l1(w_ref, w_gt, pose_weights)  # [B]
     r = improvement_ratio(e_init, e_ref)  # [B]
     g = think_flag(r, alpha)  # [B]
-    l_traj = traj_loss(e_init, e_ref, g, ref_weight_min)
-    l_lat = latent_loss(out.z_chain, z_targets)
+    l_traj = (e_init.mean() + (g * e_ref).mean()) if decouple_refine else traj_loss(e_init, e_ref, g, ref_weight_min)
+    chain = out.z_chain if z_pred is None else z_pred
+    l_lat = latent_loss(chain, z_targets) if target_var is None else latent_nmse(chain, z_targets, target_var)
     l_auto = auto_loss(out.d_logit, g)
     total = l_traj + lambda_lat * l_lat + lambda_auto * l_auto
     parts = {
@@ -118,8 +186,8 @@ def futurex_loss(out: FutureXOutput, w_gt: Tensor, z_targets: Sequence[Tensor], 
     return total, parts
 
 
-def ltf_loss(out: FutureXOutput, w_gt: Tensor) -> tuple[Tensor, dict[str, float]]:
-    """The ltf baseline: L_traj on w only, i.e. mean_B e_init."""
-    e_init = traj_l1(out.w, w_gt)  # [B]
+def ltf_loss(out: FutureXOutput, w_gt: Tensor, pose_weights: Tensor | None = None) -> tuple[Tensor, dict[str, float]]:
+    """The ltf baseline: L_traj on w only, i.e. mean_B e_init (poses weighted by ``pose_weights`` [T] if given)."""
+    e_init = traj_l1(out.w, w_gt, pose_weights)  # [B]
     total = e_init.mean()
     return total, {"total": float(total.detach()), "traj": float(total.detach()), "e_init": float(total.detach())}

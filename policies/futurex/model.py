@@ -306,17 +306,24 @@ class FutureX(nn.Module):
         """z = f(x) [B, L, C]; also the latent targets ẑ^(k) of future frames."""
         return self.encoder(bev, speed, target_point, command)
 
-    def think(self, z: Tensor, w: Tensor) -> tuple[Tensor, list[Tensor]]:
-        """Latent CoT (Algorithm 1): z [B, L, C], w [B, T, 3] -> (w_ref [B, T, 3], [z^(1) … z^(K)])."""
-        assert self.traj_encoder is not None and self.world is not None and self.summarizer is not None
+    def rollout(self, z: Tensor, plan: Tensor) -> list[Tensor]:
+        """The world model's imagined latents [z^(1) … z^(K)], each [B, L, C], from z [B, L, C] along ``plan``
+        [B, T, 3] (K segments of N waypoints): z^(k) = W(z^(k−1), E_traj(plan^(k)))."""
+        assert self.traj_encoder is not None and self.world is not None
         cfg = self.cfg
-        plan = w.detach() if cfg.detach_plan else w  # [B, T, 3]
         segs = plan.reshape(plan.shape[0], cfg.segments, cfg.seg_len, 3)  # [B, K, N, 3]
         c = self.traj_encoder(segs)  # [B, K, C]
         chain = [z]
         for k in range(cfg.segments):
             chain.append(self.world(chain[-1], c[:, k:k + 1]))  # [B, L, C]
-        return w + self.summarizer(chain, plan), chain[1:]
+        return chain[1:]
+
+    def think(self, z: Tensor, w: Tensor) -> tuple[Tensor, list[Tensor]]:
+        """Latent CoT (Algorithm 1): z [B, L, C], w [B, T, 3] -> (w_ref [B, T, 3], [z^(1) … z^(K)])."""
+        assert self.summarizer is not None
+        plan = w.detach() if self.cfg.detach_plan else w  # [B, T, 3]
+        imagined = self.rollout(z, plan)  # K × [B, L, C]
+        return w + self.summarizer([z, *imagined], plan), imagined
 
     def forward(self, bev: Tensor, speed: Tensor, target_point: Tensor, command: Tensor,
                 mode: str = "thinking") -> FutureXOutput:

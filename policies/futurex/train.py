@@ -6,6 +6,7 @@ metrics per epoch and a PNG of the curves. CPU by default; ``device: cuda`` wher
 
 from __future__ import annotations
 
+import copy
 import csv
 import dataclasses
 import json
@@ -28,7 +29,7 @@ from policies.futurex.data import (
     unpack_bev,
     valid_frames,
 )
-from policies.futurex.losses import futurex_loss, ltf_loss, traj_l1
+from policies.futurex.losses import LatentStats, futurex_loss, ltf_loss, pose_weight_tensor, traj_l1
 from policies.futurex.model import FutureX, FutureXConfig
 from policies.futurex.policy import load_checkpoint, save_checkpoint
 
@@ -58,6 +59,16 @@ class TrainConfig:
     extra_data_roots: tuple[str, ...] = ()  # more collected roots (e.g. data/dagger), appended to data_root
     init_weights: str = ""  # fine-tune this checkpoint (.pt with its manifest) instead of a fresh model
     extra_share: float = 0.0  # share of each epoch's samples drawn from extra_data_roots (0 = uniform over all)
+    # Deviations from SPEC §10 (issue 13, docs/research/world_model_diagnosis.md); the defaults are SPEC's:
+    alpha: float = 0.25  # α of the thinking flag g = 1[r > α]
+    lambda_lat: float = 0.1  # λ1
+    latent_loss: str = "l1"  # "l1" (SPEC: mean |ẑ − z|) | "nmse" (||ẑ − z||² / running total target variance)
+    target_encoder: str = "online"  # latent targets from "online" (SPEC: the encoder, no grad) | "ema" (an EMA copy)
+    ema_decay: float = 0.99  # per step, of the "ema" target encoder
+    latent_plan: str = "w"  # W's plan for L_lat: "w" (π's, as S reads it: SPEC) | "w_gt" (the expert's, which
+    #                         drove the real future; S still reads the rollout on w, so w_gt never reaches S)
+    decouple_refine: bool = False  # e_ref (and β's term) score w.detach() + offsets: π learns from e_init only
+    pose_weights: tuple[float, ...] = ()  # per-pose weights [T] of every trajectory L1, scaled to mean 1 (() = alike)
 
     def __post_init__(self) -> None:
         if self.kind not in ("futurex", "ltf"):
@@ -69,6 +80,13 @@ class TrainConfig:
             raise ValueError("train config field 'extra_share' needs 'extra_data_roots' and 'samples_per_epoch'")
         if self.batch_size < 1 or self.epochs < 1:
             raise ValueError("train config fields 'batch_size' and 'epochs' must be >= 1")
+        object.__setattr__(self, "pose_weights", tuple(float(x) for x in self.pose_weights))
+        choices = {"latent_loss": ("l1", "nmse"), "target_encoder": ("online", "ema"), "latent_plan": ("w", "w_gt")}
+        for key, allowed in choices.items():
+            if getattr(self, key) not in allowed:
+                raise ValueError(f"train config field {key!r} must be one of {allowed}, got {getattr(self, key)!r}")
+        if not 0.0 <= self.ema_decay < 1.0:
+            raise ValueError(f"train config field 'ema_decay' must be in [0, 1), got {self.ema_decay!r}")
 
 
 def load_train_config(path: Path | None, overrides: dict[str, Any] | None = None) -> TrainConfig:
@@ -183,15 +201,51 @@ class Batcher:
         return {"x": self._inputs(idx, use_aug), "w_gt": torch.from_numpy(labels).to(self.device), "future": future}
 
 
-def _val_metrics(model: FutureX, batcher: Batcher, idx: np.ndarray, cfg: TrainConfig) -> dict[str, float]:
+class ImaginationError:
+    """Validation imagination error per segment k: the rollout on w and copying z⁰, against the encoding of the
+    real future, each divided by the targets' total variance (so predicting their mean scores 1; issue 13)."""
+
+    def __init__(self, segments: int) -> None:
+        self.sq_rollout = [0.0] * segments  # Σ ||z^(k) − ẑ^(k)||² over frames
+        self.sq_copy = [0.0] * segments  # Σ ||z⁰ − ẑ^(k)||²
+        self.sum_t: list[torch.Tensor | float] = [0.0] * segments  # Σ ẑ [L, C]
+        self.sum_t2 = [0.0] * segments  # Σ ||ẑ||²
+        self.n = 0
+
+    def add(self, z0: torch.Tensor, rollout: list[torch.Tensor], targets: list[torch.Tensor]) -> None:
+        for k, (zp, zt) in enumerate(zip(rollout, targets, strict=True)):
+            self.sq_rollout[k] += float((zp - zt).pow(2).sum())
+            self.sq_copy[k] += float((z0 - zt).pow(2).sum())
+            self.sum_t[k] = self.sum_t[k] + zt.sum(0)
+            self.sum_t2[k] += float(zt.pow(2).sum())
+        self.n += len(z0)
+
+    def metrics(self) -> dict[str, float]:
+        out: dict[str, float] = {}
+        for k in range(len(self.sq_rollout)):
+            mean_t = self.sum_t[k] / max(self.n, 1)
+            total_var = self.sum_t2[k] / max(self.n, 1) - float(torch.as_tensor(mean_t).pow(2).sum())
+            scale = max(total_var, 1e-9) * max(self.n, 1)
+            out[f"val_nerr_rollout_k{k + 1}"] = self.sq_rollout[k] / scale
+            out[f"val_nerr_copy_k{k + 1}"] = self.sq_copy[k] / scale
+            out[f"val_target_var_k{k + 1}"] = total_var
+        return out
+
+
+def _val_metrics(model: FutureX, batcher: Batcher, idx: np.ndarray, cfg: TrainConfig,
+                 target_encoder: torch.nn.Module | None = None) -> dict[str, float]:
     model.eval()
     sums: dict[str, float] = {}
     n = 0
+    imagination = ImaginationError(model.cfg.segments) if model.cfg.world_model else None
+    encode = target_encoder if target_encoder is not None else model.encoder
     with torch.no_grad():
         for a in range(0, len(idx), cfg.batch_size):
             b = batcher.batch(idx[a:a + cfg.batch_size], None)
             mode = "thinking" if model.cfg.world_model else "instant"
             out = model(*b["x"], mode=mode)
+            if imagination is not None:
+                imagination.add(out.z0, out.z_chain, [encode(*f) for f in b["future"]])
             gt = b["w_gt"]
             parts: dict[str, torch.Tensor] = {
                 "val_l1_w": traj_l1(out.w, gt),
@@ -213,7 +267,7 @@ def _val_metrics(model: FutureX, batcher: Batcher, idx: np.ndarray, cfg: TrainCo
                 sums[k] = sums.get(k, 0.0) + float(v.sum())
             n += len(gt)
     model.train()
-    return {k: v / max(n, 1) for k, v in sums.items()}
+    return {k: v / max(n, 1) for k, v in sums.items()} | (imagination.metrics() if imagination is not None else {})
 
 
 def _plot(csv_path: Path, png_path: Path) -> None:
@@ -242,6 +296,56 @@ def _plot(csv_path: Path, png_path: Path) -> None:
     plt.close(fig)
 
 
+class Objective:
+    """One training step's loss for the config's kind, and the state it carries between steps (an EMA target
+    encoder, the running latent-target statistics of the scale-free L_lat)."""
+
+    def __init__(self, cfg: TrainConfig, model: FutureX) -> None:
+        self.cfg = cfg
+        self.pose_weights = pose_weight_tensor(cfg.pose_weights, model.cfg.horizon)  # [T] or None
+        self.stats = LatentStats(model.cfg.segments) if cfg.latent_loss == "nmse" else None
+        self.target_encoder: torch.nn.Module | None = None  # None: the online encoder
+        if cfg.kind == "futurex" and cfg.target_encoder == "ema":
+            self.target_encoder = copy.deepcopy(model.encoder).requires_grad_(False)
+
+    def loss(self, model: FutureX, b: dict[str, Any]) -> tuple[torch.Tensor, dict[str, float]]:
+        cfg = self.cfg
+        if cfg.kind != "futurex":
+            return ltf_loss(model(*b["x"], mode="instant"), b["w_gt"], self.pose_weights)
+        encode = self.target_encoder if self.target_encoder is not None else model.encoder
+        with torch.no_grad():
+            z_targets = [encode(*f) for f in b["future"]]  # K × [B, L, C], detached
+        out = model(*b["x"], mode="thinking")
+        z_pred = None
+        if cfg.latent_plan == "w_gt":  # L_lat on W rolled out on the plan that produced the real future
+            z_pred = model.rollout(out.z0, b["w_gt"])  # K × [B, L, C]
+        target_var = self.stats.update(z_targets) if self.stats is not None else None
+        loss, parts = futurex_loss(out, b["w_gt"], z_targets, alpha=cfg.alpha, lambda_lat=cfg.lambda_lat,
+                                   z_pred=z_pred, target_var=target_var, decouple_refine=cfg.decouple_refine,
+                                   pose_weights=self.pose_weights)
+        if cfg.refine_all_weight > 0.0:  # dense supervision of S, so that g = 1 can happen at all
+            assert out.w_ref is not None
+            w_ref = out.w.detach() + (out.w_ref - out.w) if cfg.decouple_refine else out.w_ref  # [B, T, 3]
+            loss = loss + cfg.refine_all_weight * traj_l1(w_ref, b["w_gt"], self.pose_weights).mean()
+        return loss, parts
+
+    def after_step(self, model: FutureX) -> None:
+        if self.target_encoder is not None:
+            with torch.no_grad():
+                for pt, po in zip(self.target_encoder.parameters(), model.encoder.parameters(), strict=True):
+                    pt.lerp_(po, 1.0 - self.cfg.ema_decay)
+
+    def state_dict(self) -> dict[str, Any]:
+        return {"target_encoder": None if self.target_encoder is None else self.target_encoder.state_dict(),
+                "stats": None if self.stats is None else self.stats.state_dict()}
+
+    def load_state_dict(self, state: dict[str, Any]) -> None:
+        if self.target_encoder is not None and state.get("target_encoder") is not None:
+            self.target_encoder.load_state_dict(state["target_encoder"])
+        if self.stats is not None and state.get("stats") is not None:
+            self.stats.load_state_dict(state["stats"])
+
+
 RESUME_FORMAT = "futurex-train-resume-v1"
 
 
@@ -251,12 +355,13 @@ def _resume_paths(cfg: TrainConfig) -> tuple[Path, Path]:
     return base.with_suffix(".pt"), base.with_suffix(".json")
 
 
-def _save_resume(cfg: TrainConfig, opt: torch.optim.Optimizer, rng: np.random.Generator, epoch: int,
-                 rows: list[dict[str, float]], minutes: float) -> None:
+def _save_resume(cfg: TrainConfig, opt: torch.optim.Optimizer, objective: Objective, rng: np.random.Generator,
+                 epoch: int, rows: list[dict[str, float]], minutes: float) -> None:
     """What ``train(resume=True)`` needs to continue after ``epoch`` exactly as an unbroken run would."""
     pt, js = _resume_paths(cfg)
     tmp = pt.with_suffix(".pt.tmp")
-    torch.save({"opt": opt.state_dict(), "torch_rng": torch.get_rng_state()}, tmp)
+    torch.save({"opt": opt.state_dict(), "torch_rng": torch.get_rng_state(), "objective": objective.state_dict()},
+               tmp)
     tmp.replace(pt)
     state = {"format": RESUME_FORMAT, "epoch": epoch, "rows": rows, "minutes": minutes,
              "np_rng": rng.bit_generator.state, "train_config": dataclasses.asdict(cfg)}
@@ -265,7 +370,7 @@ def _save_resume(cfg: TrainConfig, opt: torch.optim.Optimizer, rng: np.random.Ge
     tmp.replace(js)
 
 
-def _load_resume(cfg: TrainConfig, model: FutureX, opt: torch.optim.Optimizer,
+def _load_resume(cfg: TrainConfig, model: FutureX, opt: torch.optim.Optimizer, objective: Objective,
                  rng: np.random.Generator) -> tuple[int, list[dict[str, float]], float]:
     """Restore model, optimizer and RNGs from the last finished epoch -> (epoch, rows, minutes); (0, [], 0) if none."""
     pt, js = _resume_paths(cfg)
@@ -285,6 +390,7 @@ def _load_resume(cfg: TrainConfig, model: FutureX, opt: torch.optim.Optimizer,
     model.load_state_dict(weights.state_dict())
     blob = torch.load(pt, map_location="cpu", weights_only=True)
     opt.load_state_dict(blob["opt"])
+    objective.load_state_dict(blob["objective"])
     torch.set_rng_state(blob["torch_rng"])
     rng.bit_generator.state = state["np_rng"]
     return epoch, list(state["rows"]), float(state["minutes"])
@@ -320,10 +426,11 @@ def train(cfg: TrainConfig, resume: bool = False) -> Path:
         extra = data.episode_root[data.episode[train_idx]] > 0
     print(f"{cfg.name}: {len(train_idx)} train ({int(extra.sum())} from extra roots) / {len(val_idx)} val samples, "
           f"{sum(p.numel() for p in model.parameters())} parameters", file=sys.stderr)
+    objective = Objective(cfg, model)
     rows: list[dict[str, float]] = []
     done, minutes0 = 0, 0.0
     if resume:
-        done, rows, minutes0 = _load_resume(cfg, model, opt, rng)
+        done, rows, minutes0 = _load_resume(cfg, model, opt, objective, rng)
         if done:
             print(f"{cfg.name}: resuming after epoch {done} ({minutes0:.1f} min so far)", file=sys.stderr)
     t0 = time.perf_counter() - 60.0 * minutes0
@@ -348,21 +455,12 @@ def train(cfg: TrainConfig, resume: bool = False) -> Path:
         for a in bar:
             idx = perm[a:a + cfg.batch_size]
             b = batcher.batch(idx, rng.random(len(idx)) < cfg.augment_share)
-            if cfg.kind == "futurex":
-                with torch.no_grad():
-                    z_targets = [model.encode(*f) for f in b["future"]]  # K × [B, L, C], detached
-                out = model(*b["x"], mode="thinking")
-                loss, parts = futurex_loss(out, b["w_gt"], z_targets)
-                if cfg.refine_all_weight > 0.0:  # dense supervision of S, so that g = 1 can happen at all
-                    assert out.w_ref is not None
-                    loss = loss + cfg.refine_all_weight * traj_l1(out.w_ref, b["w_gt"]).mean()
-            else:
-                out = model(*b["x"], mode="instant")
-                loss, parts = ltf_loss(out, b["w_gt"])
+            loss, parts = objective.loss(model, b)
             opt.zero_grad(set_to_none=True)
             loss.backward()
             torch.nn.utils.clip_grad_norm_(model.parameters(), 5.0)
             opt.step()
+            objective.after_step(model)
             for k, v in parts.items():
                 sums[k] = sums.get(k, 0.0) + v
             steps += 1
@@ -371,7 +469,7 @@ def train(cfg: TrainConfig, resume: bool = False) -> Path:
         minutes = (time.perf_counter() - t0) / 60.0
         row = {"epoch": epoch, "minutes": round(minutes, 2), "samples": steps * cfg.batch_size}
         row |= {k: v / max(steps, 1) for k, v in sums.items()}
-        row |= _val_metrics(model, batcher, val_idx, cfg)
+        row |= _val_metrics(model, batcher, val_idx, cfg, objective.target_encoder)
         rows.append(row)
         with csv_path.open("w", newline="") as f:
             w = csv.DictWriter(f, fieldnames=list(rows[-1]))
@@ -383,7 +481,7 @@ def train(cfg: TrainConfig, resume: bool = False) -> Path:
                                       "train_samples": int(len(train_idx)), "val_samples": int(len(val_idx))},
                     "epochs": epoch, "train_config": dataclasses.asdict(cfg)}
         save_checkpoint(out_dir / f"{cfg.name}_epoch{epoch}.pt", model, model_cfg, manifest)
-        _save_resume(cfg, opt, rng, epoch, rows, minutes)
+        _save_resume(cfg, opt, objective, rng, epoch, rows, minutes)
         print(f"epoch {epoch}: " + ", ".join(f"{k}={v:.4g}" for k, v in row.items() if isinstance(v, float)),
               file=sys.stderr)
         if minutes > cfg.max_minutes:

@@ -185,3 +185,44 @@ def test_ltf_loss_is_mean_initial_error() -> None:
     out, w_gt, _ = _hand_output()
     total, parts = ltf_loss(out, w_gt)
     assert total.item() == pytest.approx(0.4) and parts["traj"] == pytest.approx(0.4)  # e_init of both rows
+
+
+def test_decoupled_refinement_gives_the_policy_head_no_gradient_from_e_ref() -> None:
+    import policies.futurex.losses as L
+    from policies.futurex.model import FutureXOutput
+
+    w = torch.zeros(2, 8, 3, requires_grad=True)  # π's plan
+    offsets = torch.full((2, 8, 3), 0.5, requires_grad=True)  # S's output
+    w_gt = torch.ones(2, 8, 3)
+    z = [torch.zeros(2, 3, 4, requires_grad=True)]
+    out = FutureXOutput(w=w, waypoints=w + offsets, refined=torch.ones(2, dtype=torch.bool), z0=z[0],
+                        w_ref=w + offsets, z_chain=z, d_logit=torch.zeros(2))
+    loss, _ = L.futurex_loss(out, w_gt, [torch.zeros(2, 3, 4)], decouple_refine=True, lambda_lat=0.0,
+                             lambda_auto=0.0, alpha=-1.0)  # alpha -1: every row g = 1
+    loss.backward()
+    assert w.grad is not None and offsets.grad is not None
+    # d/dw of mean(e_init) only: every entry |0 - 1| -> sign -1 / (B·T·3); the g·e_ref term adds nothing to w
+    assert torch.allclose(w.grad, torch.full_like(w, -1.0 / (2 * 8 * 3)))
+    assert torch.allclose(offsets.grad, torch.full_like(offsets, -1.0 / (2 * 8 * 3)))
+
+
+def test_scale_free_latent_loss_scores_the_target_mean_one() -> None:
+    import policies.futurex.losses as L
+
+    g = torch.Generator().manual_seed(0)
+    t = torch.randn(512, 5, 6, generator=g) * 3.0 + 1.0  # [B, L, C] targets of any scale
+    stats = L.LatentStats(1)
+    var = stats.update([t])
+    mean = t.mean(0, keepdim=True).expand_as(t)
+    assert abs(float(L.latent_nmse([mean], [t], var)) - 1.0) < 1e-4
+    assert float(L.latent_nmse([t], [t], var)) == 0.0
+
+
+def test_pose_weights_are_scaled_to_mean_one_and_checked() -> None:
+    import policies.futurex.losses as L
+
+    w = L.pose_weight_tensor((4, 4, 2, 2, 1, 1, 1, 1), 8)
+    assert w is not None and abs(float(w.mean()) - 1.0) < 1e-6 and float(w[0]) / float(w[-1]) == 4.0
+    assert L.pose_weight_tensor((), 8) is None
+    with pytest.raises(ValueError, match="8 non-negative"):
+        L.pose_weight_tensor((1, 2), 8)

@@ -79,3 +79,22 @@ def test_resume_refuses_another_config_naming_the_field(tmp_path: Path, tiny_dat
     other = dataclasses.replace(_cfg(tmp_path, 2), lr=5e-4)
     with pytest.raises(ValueError, match="'lr'"):
         train(other, resume=True)
+
+
+ISSUE13_SWITCHES = {"latent_loss": "nmse", "target_encoder": "ema", "latent_plan": "w_gt", "decouple_refine": True,
+                    "pose_weights": (4, 4, 2, 2, 1, 1, 1, 1), "lambda_lat": 1.0, "alpha": 0.1, "refine_all_weight": 1.0}
+
+
+def test_resume_with_the_world_model_switches_keeps_ema_encoder_and_target_statistics(
+        tmp_path: Path, tiny_data: None) -> None:
+    def cfg(sub: str, epochs: int) -> TrainConfig:
+        return dataclasses.replace(_cfg(tmp_path / sub, epochs), **ISSUE13_SWITCHES)  # type: ignore[arg-type]
+
+    train(cfg("a", 2))
+    train(cfg("b", 1))
+    train(cfg("b", 2), resume=True)
+    a = _weights(tmp_path / "a" / "out" / "tiny_epoch2.pt")
+    b = _weights(tmp_path / "b" / "out" / "tiny_epoch2.pt")
+    assert all(torch.equal(a[k], b[k]) for k in a)
+    header = (tmp_path / "a/out/tiny_losses.csv").read_text().splitlines()[0]
+    assert "val_nerr_rollout_k1" in header and "val_nerr_copy_k2" in header
