@@ -212,13 +212,15 @@ class ImaginationError:
         self.sum_t2 = [0.0] * segments  # Σ ||ẑ||²
         self.n = 0
 
-    def add(self, z0: torch.Tensor, rollout: list[torch.Tensor], targets: list[torch.Tensor]) -> None:
+    def add(self, z_now: torch.Tensor, rollout: list[torch.Tensor], targets: list[torch.Tensor]) -> None:
+        """z_now [B, L, C]: the target encoder's latent of the current frame (the copy baseline); rollout and
+        targets K × [B, L, C]."""
         for k, (zp, zt) in enumerate(zip(rollout, targets, strict=True)):
             self.sq_rollout[k] += float((zp - zt).pow(2).sum())
-            self.sq_copy[k] += float((z0 - zt).pow(2).sum())
+            self.sq_copy[k] += float((z_now - zt).pow(2).sum())
             self.sum_t[k] = self.sum_t[k] + zt.sum(0)
             self.sum_t2[k] += float(zt.pow(2).sum())
-        self.n += len(z0)
+        self.n += len(z_now)
 
     def metrics(self) -> dict[str, float]:
         out: dict[str, float] = {}
@@ -245,7 +247,9 @@ def _val_metrics(model: FutureX, batcher: Batcher, idx: np.ndarray, cfg: TrainCo
             mode = "thinking" if model.cfg.world_model else "instant"
             out = model(*b["x"], mode=mode)
             if imagination is not None:
-                imagination.add(out.z0, out.z_chain, [encode(*f) for f in b["future"]])
+                # copy baseline: the *target* encoder's latent of now (with an EMA target the online z⁰ lives in a
+                # slightly different space, which would flatter the rollout)
+                imagination.add(encode(*b["x"]), out.z_chain, [encode(*f) for f in b["future"]])
             gt = b["w_gt"]
             parts: dict[str, torch.Tensor] = {
                 "val_l1_w": traj_l1(out.w, gt),

@@ -1,0 +1,78 @@
+#!/usr/bin/env bash
+# The FutureX training chain (issue 13): expert data, behaviour cloning, two DAgger rounds, for FutureX (K = 2)
+# and the ltf baseline side by side. Hours of CPU: run it in the background and let it run across sessions,
+#
+#   nohup bash policies/futurex/chain.sh > logs/chain.log 2>&1 &
+#
+# It is resumable: a finished step leaves logs/chain/<step>.done and is skipped; a training step interrupted
+# mid-way continues after its last finished epoch (`futurex-sumo train --resume`, bit-identical to an unbroken
+# run on the same machine); a collection writes into <dir>.partial and is renamed only when complete, so an
+# interrupted one starts over. Every round's episodes stay under datasets/ (committed, with a SHA256SUMS
+# manifest; the rendered training caches beside them are not), so later work on a fresh machine needs no
+# re-collection. Weights land in policies/futurex/weights/<name>.pt, curves and losses in results/training/.
+#
+# CHAIN_STEPS=expert,bc (comma-separated) runs only those steps; the default runs them all in order.
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+fx=.venv/bin/futurex-sumo
+cfg=policies/futurex/configs
+weights=policies/futurex/weights
+mkdir -p logs/chain datasets
+
+wanted() { [ -z "${CHAIN_STEPS:-}" ] || [[ ",${CHAIN_STEPS}," == *",$1,"* ]]; }
+
+step() {  # step NAME COMMAND...: run COMMAND once, then mark NAME done
+  local name=$1
+  shift
+  if [ -e "logs/chain/$name.done" ]; then echo "chain: $name done already"; return 0; fi
+  if ! wanted "$name"; then echo "chain: $name not in CHAIN_STEPS, stopping here"; exit 0; fi
+  echo "chain: $name started $(date -u +%FT%TZ)"
+  "$@"
+  date -u +%FT%TZ > "logs/chain/$name.done"
+  echo "chain: $name finished $(date -u +%FT%TZ)"
+}
+
+collect_to() {  # collect_to DIR ARGS...: collect into DIR.partial, write its manifest, then rename to DIR
+  local out=$1
+  shift
+  rm -rf "$out.partial"
+  "$fx" collect --out "$out.partial" --quiet "$@"
+  (cd "$out.partial" && find . -name '*.npz' ! -name 'dataset_*' -print0 | sort -z | xargs -0 sha256sum > SHA256SUMS)
+  { echo "command: futurex-sumo collect --out $out $*"; echo "commit: $(git rev-parse HEAD)"; } > "$out.partial/MANIFEST"
+  rm -rf "$out"
+  mv "$out.partial" "$out"
+}
+
+train_all() {  # train_all CONFIG...: train the configs side by side (one thread each), each resumable
+  local pids=() c
+  for c in "$@"; do
+    "$fx" train --config "$c" --resume > "logs/chain/$(basename "$c" .yaml).log" 2>&1 &
+    pids+=($!)
+  done
+  for p in "${pids[@]}"; do wait "$p"; done
+}
+
+# 1. expert episodes: the autopilot on every bundled train_*.yaml suite, seeds 0-2
+step expert collect_to datasets/expert --workers 2 --seeds 0,1,2
+
+# 2. behaviour cloning
+step bc train_all "$cfg/futurex2_k2.yaml" "$cfg/ltf2.yaml"
+
+# 3. DAgger round 1: each learner drives its own rollouts, the autopilot takes over and labels
+dagger_round() {  # dagger_round ROUND SEEDS FUTUREX_WEIGHTS LTF_WEIGHTS
+  collect_to "datasets/dagger${1}_futurex" --workers 1 --seeds "$2" --learner futurex --learner-mode thinking \
+    --learner-arg "weights=$3" &
+  local a=$!
+  collect_to "datasets/dagger${1}_ltf" --workers 1 --seeds "$2" --learner ltf --learner-arg "weights=$4" &
+  local b=$!
+  wait "$a"
+  wait "$b"
+}
+step dagger1_collect dagger_round 1 100,101 "$weights/futurex2_k2.pt" "$weights/ltf2.pt"
+step dagger1_train train_all "$cfg/futurex2_k2_dagger1.yaml" "$cfg/ltf2_dagger1.yaml"
+
+# 4. DAgger round 2, on the round-1 weights; training aggregates every round's frames
+step dagger2_collect dagger_round 2 102,103 "$weights/futurex2_k2_dagger1.pt" "$weights/ltf2_dagger1.pt"
+step dagger2_train train_all "$cfg/futurex2_k2_dagger2.yaml" "$cfg/ltf2_dagger2.yaml"
+
+echo "chain: complete $(date -u +%FT%TZ)"
