@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 import numbers
+from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Protocol, runtime_checkable
 
@@ -12,6 +13,8 @@ import numpy as np
 PLAN_DT_S = 0.5  # [s] waypoint spacing in time (TransFuser)
 DEFAULT_HORIZON = 8  # T waypoints
 PLAN_MODES = ("instant", "thinking")
+MAX_DIAGNOSTICS = 256  # Plan.diagnostics holds at most this many named scalars
+MAX_DIAGNOSTIC_NAME = 64  # [characters] of one diagnostic's name (an ASCII identifier)
 
 
 class PlanError(ValueError):
@@ -51,6 +54,9 @@ class Plan:
     mode: str = "instant"  # "instant" | "thinking"
     think_score: float | None = None  # auto-think switch output d_t in [0, 1]
     initial_waypoints: np.ndarray | None = None  # float32 [T, 2|3] w before refinement (for videos)
+    # small named scalars the harness may record (e.g. FutureX's imagination error, policies/futurex/imagination.py):
+    # ASCII identifiers -> float, each finite or NaN; stored as a plain dict copy; None: the policy reports none
+    diagnostics: Mapping[str, float] | None = None
 
     def __post_init__(self) -> None:
         try:
@@ -72,7 +78,30 @@ class Plan:
             if not math.isfinite(score):
                 raise PlanError(f"think_score must be finite, got {self.think_score!r}")
             object.__setattr__(self, "think_score", score)
+        if self.diagnostics is not None:
+            object.__setattr__(self, "diagnostics", check_diagnostics(self.diagnostics))
         object.__setattr__(self, "waypoints", w32)
+
+
+def check_diagnostics(diagnostics: Mapping[str, float]) -> dict[str, float]:
+    """A plain ``{name: float}`` copy of ``diagnostics``; PlanError for a bad name, value or size."""
+    if not isinstance(diagnostics, Mapping):
+        raise PlanError(f"plan diagnostics must be a mapping of names to numbers, got {type(diagnostics).__name__}")
+    if len(diagnostics) > MAX_DIAGNOSTICS:
+        raise PlanError(f"plan diagnostics has {len(diagnostics)} entries, at most {MAX_DIAGNOSTICS} are allowed")
+    out: dict[str, float] = {}
+    for name, value in diagnostics.items():
+        if not (isinstance(name, str) and name.isascii() and name.isidentifier()
+                and len(name) <= MAX_DIAGNOSTIC_NAME):
+            raise PlanError(f"plan diagnostics name {name!r} must be an ASCII identifier of at most "
+                            f"{MAX_DIAGNOSTIC_NAME} characters")
+        if isinstance(value, bool) or not isinstance(value, numbers.Real):
+            raise PlanError(f"plan diagnostics {name!r} must be a number, got {value!r}")
+        v = float(value)
+        if math.isinf(v):
+            raise PlanError(f"plan diagnostics {name!r} must be finite or NaN, got {value!r}")
+        out[name] = v
+    return out
 
 
 @runtime_checkable

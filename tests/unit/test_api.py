@@ -91,6 +91,36 @@ def test_non_finite_or_non_numeric_think_score_is_a_plan_error(score: object) ->
         Plan(_wps(), think_score=score)  # type: ignore[arg-type]
 
 
+def test_plan_diagnostics_are_optional_and_copied_as_plain_floats() -> None:
+    assert Plan(_wps()).diagnostics is None
+    src = {"imag_nerr_rollout_k1": np.float32(0.25), "imag_calls": 12, "missing": float("nan")}
+    plan = Plan(_wps(), diagnostics=src)
+    assert plan.diagnostics == {"imag_nerr_rollout_k1": 0.25, "imag_calls": 12.0, "missing": plan.diagnostics["missing"]}
+    assert all(type(v) is float for v in plan.diagnostics.values()) and np.isnan(plan.diagnostics["missing"])
+    src["imag_calls"] = 99
+    assert plan.diagnostics["imag_calls"] == 12.0, "the plan keeps its own copy"
+    assert Plan(_wps(), diagnostics={}).diagnostics == {}
+
+
+@pytest.mark.parametrize("diagnostics, match", [
+    ({"x": float("inf")}, "finite or NaN"),
+    ({"x": -float("inf")}, "finite or NaN"),
+    ({"x": "0.5"}, "must be a number"),
+    ({"x": True}, "must be a number"),
+    ({"x": [1.0]}, "must be a number"),
+    ({"not an identifier": 1.0}, "ASCII identifier"),
+    ({"n\u00e9": 1.0}, "ASCII identifier"),
+    ({"": 1.0}, "ASCII identifier"),
+    ({"x" * 65: 1.0}, "ASCII identifier"),
+    ({3: 1.0}, "ASCII identifier"),
+    ({f"d{i}": 0.0 for i in range(257)}, "at most"),
+    ([("x", 1.0)], "mapping"),
+])
+def test_bad_plan_diagnostics_are_a_plan_error(diagnostics: object, match: str) -> None:
+    with pytest.raises(PlanError, match=match):
+        Plan(_wps(), diagnostics=diagnostics)  # type: ignore[arg-type]
+
+
 def test_plan_error_is_a_value_error_and_public() -> None:
     assert issubclass(PlanError, ValueError)
     assert harness.PlanError is PlanError and harness.Plan is Plan

@@ -163,6 +163,50 @@ def test_plan_reply_round_trip(dims: int, score: float | None) -> None:
     assert back.initial_waypoints is not None and back.initial_waypoints.tobytes() == init.tobytes()
 
 
+@pytest.mark.parametrize("diagnostics", [None, {}, {"imag_nerr_rollout_k1": 0.123456789012345, "imag_calls": 41.0,
+                                                    "imag_erank": float("nan"), "x" * 64: -1e300}])
+def test_plan_reply_round_trip_with_and_without_diagnostics(diagnostics: dict[str, float] | None) -> None:
+    w = np.random.default_rng(4).normal(size=(8, 3)).astype(np.float32)
+    plan = Plan(w, mode="thinking", think_score=0.9, initial_waypoints=w, diagnostics=diagnostics)
+    msg = wire.pack_plan_reply(3, plan, compute_ms=2.0)
+    _, _, back = wire.unpack_plan_reply(msg)
+    assert back.waypoints.tobytes() == w.tobytes() and back.think_score == 0.9
+    if diagnostics is None:
+        assert back.diagnostics is None
+        assert msg == wire.pack_plan_reply(3, Plan(w, "thinking", 0.9, w), 2.0), "no diagnostics: the bytes of before"
+        return
+    assert back.diagnostics is not None and list(back.diagnostics) == list(diagnostics), "names and order kept"
+    for name, value in diagnostics.items():  # float64 exactly, NaN stays NaN
+        assert np.float64(back.diagnostics[name]).tobytes() == np.float64(value).tobytes(), name
+
+
+def test_plan_reply_diagnostics_are_the_documented_layout_byte_for_byte() -> None:
+    plan = Plan(np.ones((8, 2), np.float32), diagnostics={"ab": 1.5, "c": -2.0})
+    msg = wire.pack_plan_reply(1, plan, 0.5)
+    head = struct.pack("<BIdHBBdBHB", 12, 1, 0.5, 8, 2, 0, float("nan"), wire.REP_DIAGNOSTICS, 0, 0)
+    # count [u16], name lengths [u8 each], the names, then float64 values
+    tail = struct.pack("<H", 2) + bytes([2, 1]) + b"abc" + struct.pack("<dd", 1.5, -2.0)
+    assert msg == head + np.ones(16, "<f4").tobytes() + tail
+
+
+def test_truncated_padded_or_bad_diagnostics_are_errors() -> None:
+    plan = Plan(np.ones((8, 2), np.float32), diagnostics={"ab": 1.5, "c": -2.0})
+    msg = wire.pack_plan_reply(1, plan, 0.5)
+    for bad in (msg[:-1], msg[:-16], msg + b"\x00"):
+        with pytest.raises(wire.WireError):
+            wire.unpack_plan_reply(bad)
+    names = msg.index(b"abc")
+    twice = msg[:names - 2] + bytes([1, 1]) + b"aa" + msg[names + 3:-16] + struct.pack("<dd", 1.0, 2.0)
+    with pytest.raises(wire.WireError, match="repeat"):
+        wire.unpack_plan_reply(twice)  # names "a", "a"
+    with pytest.raises(PlanError, match="ASCII identifier"):
+        wire.unpack_plan_reply(msg[:names] + b"a-c" + msg[names + 3:])  # "a-" is no identifier
+    values = len(msg) - 16
+    inf = msg[:values] + struct.pack("<dd", float("inf"), 0.0)
+    with pytest.raises(PlanError, match="finite or NaN"):
+        wire.unpack_plan_reply(inf)
+
+
 def test_plan_reply_without_initial_waypoints() -> None:
     plan = Plan(np.ones((4, 2), np.float32))
     _, _, back = wire.unpack_plan_reply(wire.pack_plan_reply(1, plan, 0.0))

@@ -16,9 +16,11 @@ Wire format (no pickle of observations, plans or route info):
   channel names (UTF-8, ``\\n``-joined, only when they changed), the shm name (only when it
   changed) and the route ahead (float32 [M, 2]);
 - ``PLAN_OK`` reply: the child's compute time [ms, f64], T, dims, mode code, think_score,
-  flags, T and dims of ``initial_waypoints``, then float32 waypoints [T, dims] and the
-  initial waypoints; decoded into ``harness.api.Plan``, whose validation turns NaN/inf or a
-  wrong shape into ``PlanError``;
+  flags, T and dims of ``initial_waypoints``, then float32 waypoints [T, dims], the
+  initial waypoints and, only with flag ``REP_DIAGNOSTICS``, the plan's diagnostics: their
+  count D [u16], D name lengths [u8 each], the names (ASCII, concatenated) and D float64
+  values; decoded into ``harness.api.Plan``, whose validation turns NaN/inf or a wrong shape
+  (or a bad diagnostic name or value) into ``PlanError``;
 - ``RESET`` request: length [m], seed, M, route id and suite (UTF-8), then points
   float32 [M, 2] and commands int8 [M];
 - ``ERROR`` reply: kind (exception / invalid plan / build) and a UTF-8 message.
@@ -29,7 +31,7 @@ from __future__ import annotations
 import math
 import signal
 import struct
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -37,7 +39,7 @@ import numpy as np
 
 from harness.api import PLAN_MODES, Observation, Plan, PlanError, RouteInfo
 
-WIRE_VERSION = 1
+WIRE_VERSION = 2  # 2: PLAN_OK may carry the plan's diagnostics (REP_DIAGNOSTICS)
 DEFAULT_TIMEOUT_S = 1.0  # [s] per plan() call (SPEC §9 planner_timeout_s)
 START_TIMEOUT_S = 120.0  # [s] for the child to import and build its policy (torch, weights)
 RESET_TIMEOUT_S = 30.0  # [s] for reset(route); at least the per-call timeout
@@ -65,6 +67,7 @@ REQ_CHANNELS = 1  # PLAN: channel names follow
 REQ_SHM = 2  # PLAN: a (new) shared-memory block name follows
 REP_THINK_SCORE = 1  # PLAN_OK: think_score is set
 REP_INITIAL = 2  # PLAN_OK: initial_waypoints follow
+REP_DIAGNOSTICS = 4  # PLAN_OK: the plan's diagnostics follow (count, name lengths, names, float64 values)
 READY_PRIVILEGED = 1  # READY: the policy is privileged (SUMO drives)
 
 PREFIX = struct.Struct("<BI")  # type, seq
@@ -216,6 +219,34 @@ def _plan_array(value: Any, what: str) -> np.ndarray:
     return np.ascontiguousarray(arr)
 
 
+def _pack_diagnostics(diagnostics: Mapping[str, float]) -> bytes:
+    """count [u16], name lengths [u8 × D], names (ASCII), values float64 [D]; PlanError if not encodable."""
+    names = [str(n).encode("ascii", errors="replace") for n in diagnostics]
+    if len(names) > 0xFFFF or any(len(n) > 0xFF for n in names):
+        raise PlanError(f"plan diagnostics ({len(names)} names) too large for the wire")
+    values = np.array([float(v) for v in diagnostics.values()], dtype="<f8")  # [D]
+    return b"".join((_U16.pack(len(names)), bytes(len(n) for n in names), *names, values.tobytes()))
+
+
+def _unpack_diagnostics(msg: bytes, offset: int) -> tuple[dict[str, float], int]:
+    raw, end = _take(msg, offset, _U16.size, "diagnostics count")
+    n = _U16.unpack(raw)[0]
+    lengths, end = _take(msg, end, n, "diagnostics name lengths")
+    names: list[str] = []
+    for length in lengths:
+        name, end = _take(msg, end, length, "diagnostics name")
+        try:
+            names.append(name.decode("ascii"))
+        except UnicodeDecodeError:
+            raise PlanError(f"plan diagnostics name {name!r} is not ASCII") from None
+    data, end = _take(msg, end, 8 * n, "diagnostics values")
+    values = np.frombuffer(data, dtype="<f8")  # [D]
+    out = dict(zip(names, (float(v) for v in values), strict=True))
+    if len(out) != n:
+        raise WireError(f"PLAN_OK diagnostics repeat a name: {names}")
+    return out, end
+
+
 def pack_plan_reply(seq: int, plan: Plan, compute_ms: float) -> bytes:
     """PLAN_OK for ``plan``; raises PlanError if its arrays cannot be encoded (not 2-D)."""
     w = _plan_array(plan.waypoints, "waypoints")  # [T, dims]
@@ -228,10 +259,14 @@ def pack_plan_reply(seq: int, plan: Plan, compute_ms: float) -> bytes:
     if plan.think_score is not None:
         score = float(plan.think_score)
         flags |= REP_THINK_SCORE
+    diag = b""
+    if plan.diagnostics is not None:
+        diag = _pack_diagnostics(plan.diagnostics)
+        flags |= REP_DIAGNOSTICS
     mode = _MODE_CODES.get(plan.mode, _UNKNOWN_MODE)
     head = _PLAN_REP.pack(MSG_PLAN_OK, seq, float(compute_ms), w.shape[0], w.shape[1], mode, score, flags,
                           init.shape[0], init.shape[1])
-    return head + w.tobytes() + init.tobytes()
+    return head + w.tobytes() + init.tobytes() + diag
 
 
 def unpack_plan_reply(msg: bytes) -> tuple[int, float, Plan]:
@@ -246,12 +281,16 @@ def unpack_plan_reply(msg: bytes) -> tuple[int, float, Plan]:
     if flags & REP_INITIAL:
         data, end = _take(msg, end, t0 * dims0 * 4, "initial_waypoints")
         initial = _f32(data, (t0, dims0))  # [T', dims']
+    diagnostics = None
+    if flags & REP_DIAGNOSTICS:
+        diagnostics, end = _unpack_diagnostics(msg, end)
     if end != len(msg):
         raise WireError(f"PLAN_OK message has {len(msg) - end} trailing bytes")
     if mode >= len(PLAN_MODES):
         raise PlanError(f"plan mode must be one of {PLAN_MODES}, got an unknown mode (code {mode})")
     think = float(score) if flags & REP_THINK_SCORE else None
-    plan = Plan(waypoints=waypoints, mode=PLAN_MODES[mode], think_score=think, initial_waypoints=initial)
+    plan = Plan(waypoints=waypoints, mode=PLAN_MODES[mode], think_score=think, initial_waypoints=initial,
+                diagnostics=diagnostics)
     return seq, compute_ms, plan
 
 
