@@ -14,6 +14,7 @@ the field that differs.
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import os
 import subprocess
@@ -26,8 +27,10 @@ import numpy as np
 import torch
 
 from harness import Observation, Plan, RouteInfo
+from harness.api import PLAN_DT_S
 from harness.sense.bev import BEV_VERSION, BevSpec
 from policies.futurex.creep import StuckDetector, creep_waypoints
+from policies.futurex.imagination import ImaginationTracker
 from policies.futurex.model import MODES, FutureX, FutureXConfig, count_parameters
 
 CHECKPOINT_FORMAT = "futurex-checkpoint-v1"
@@ -222,7 +225,13 @@ class _TorchPolicy:
 
 
 class FutureXPolicy(_TorchPolicy):
-    """FutureX planner: ``mode`` instant | thinking | auto (refine only where d > 0.5)."""
+    """FutureX planner: ``mode`` instant | thinking | auto (refine only where d > 0.5).
+
+    Every plan carries ``diagnostics``: the route's imagination error so far (policies/futurex/imagination.py).
+    A call that thinks registers its rollout (conditioned on w; the ego drives w_ref); every call's z⁰ is the
+    target of the rollouts made k segments before it. A creep plan (stuck detector) registers no rollout: the
+    ego drives neither w nor w_ref then.
+    """
 
     def __init__(self, mode: str = "auto", weights: str | None = None, k: int = 2, threads: int = 1,
                  creep: bool = True) -> None:
@@ -239,18 +248,31 @@ class FutureXPolicy(_TorchPolicy):
             raise CheckpointError(f"{where}: manifest field 'K' is {self.cfg.segments}, but k={k} was asked")
         self.mode = mode
         self.k = k
+        self.imagination = ImaginationTracker(self.cfg.segments, self.cfg.seg_len * PLAN_DT_S)
+
+    def reset(self, route: RouteInfo) -> None:
+        super().reset(route)
+        self.imagination.reset()
 
     def plan(self, obs: Observation) -> Plan:
         out = self._forward(obs, self.mode)
         refined = bool(out.refined[0])
+        z0 = out.z0[0].numpy()  # float32 [L, C]
+        self.imagination.observe(obs.t, z0)  # the target of earlier rollouts
         creep = self._creep_plan(obs, float(out.d[0]))
         if creep is not None:
-            return creep
+            return dataclasses.replace(creep, diagnostics=self.imagination.summary())
+        waypoints = out.waypoints[0].numpy().astype(np.float32)  # [T, 3] w_ref when refined, else w
+        initial = out.w[0].numpy().astype(np.float32)  # [T, 3] w
+        if refined:
+            rollout = np.stack([z[0].numpy() for z in out.z_chain])  # float32 [K, L, C], W on w
+            self.imagination.add(obs.t, z0, rollout, initial, waypoints)
         return Plan(
-            waypoints=out.waypoints[0].numpy().astype(np.float32),  # [T, 3]
+            waypoints=waypoints,
             mode="thinking" if refined else "instant",
             think_score=float(out.d[0]),
-            initial_waypoints=out.w[0].numpy().astype(np.float32),  # [T, 3]
+            initial_waypoints=initial,
+            diagnostics=self.imagination.summary(),
         )
 
 
