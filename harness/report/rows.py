@@ -7,9 +7,11 @@
   town the suite imitates), ``route_length_dense_m`` (the dense route's length; ``route_length_m`` is
   the per-km length, the leaderboard's straight lines between waypoints where the suite asks for it),
   LB-2.0's ``min_speed`` / ``min_speed_infractions`` / ``scenario_timeouts``, and Bench2Drive's
-  ``success`` / ``efficiency`` / ``smoothness`` (``harness.metrics.bench2drive``). Readers map columns
+  ``success`` / ``efficiency`` / ``smoothness`` (``harness.metrics.bench2drive``), the provenance
+  digests, and last the ``imag_*`` columns (FutureX's closed-loop imagination error, filled by name
+  from the route's last ``Plan.diagnostics``; docs/imagination.md). Readers map columns
   by header name; a file without the trailing columns reads with their defaults (``route_index = -1``,
-  NaN, 0, "").
+  NaN, 0, ""). A writer appends only to a file with its own header (an older routes.csv: a new ``--out``).
 - ``infractions.csv`` has SPEC §8's 9 columns plus a trailing ``value`` (1 for counted
   events, metres for ``outside_route_lanes``), so the file is self-contained.
 - Appends are durable and atomic per line (``harness.report.csv_files``).
@@ -84,9 +86,46 @@ class RouteRow:
     latency: str = "none"  # planner latency setting (harness.suite.parse_latency; docs/latency.md)
     reproducible: int = 1  # 1: deterministic (same machine and versions give the same row); 0: latency ``measured``
     suite_path: str = ""  # the suite YAML the run read (absolute), for replay; "" in older files
+    # Imagination error (docs/imagination.md; FutureX's policies/futurex/imagination.py): taken from the route's
+    # last Plan.diagnostics, NaN (counts 0) for policies that report none. Rollout on w, the ego drives w_ref;
+    # nerr = mean ||p - z_target||^2 / imag_target_var_k over the scored thinking calls; "near": w, w_ref within 0.5 m
+    imag_segment_s: float = math.nan  # [s] one world-model segment, N·0.5 s (k = 1: +imag_segment_s, k = 2: +2x)
+    imag_predictions: int = 0  # count of thinking calls whose rollout was registered
+    imag_calls: int = 0  # count of thinking calls scored (all their K targets observed)
+    imag_calls_near: int = 0  # count of scored calls where w and w_ref nearly agree
+    imag_plan_gap_m: float = math.nan  # [m] mean over scored calls of the mean (x, y) distance of w and w_ref
+    imag_nerr_rollout_k1: float = math.nan  # [-] rollout z^(1) vs the latent met one segment later
+    imag_nerr_copy_k1: float = math.nan  # [-] copy baseline z^(0) vs the same target
+    imag_nerr_rollout_k2: float = math.nan  # [-] rollout z^(2) vs the latent met two segments later
+    imag_nerr_copy_k2: float = math.nan  # [-]
+    imag_nerr_rollout_near_k1: float = math.nan  # [-] as imag_nerr_rollout_k1 over the near calls only
+    imag_nerr_copy_near_k1: float = math.nan  # [-]
+    imag_nerr_rollout_near_k2: float = math.nan  # [-]
+    imag_nerr_copy_near_k2: float = math.nan  # [-]
+    imag_target_var_k1: float = math.nan  # total variance sum_d Var of the k = 1 targets (the nerr denominator)
+    imag_target_var_k2: float = math.nan  # of the k = 2 targets
+    imag_erank: float = math.nan  # effective rank of the k = 1 targets' token rows [n·L, C] (of C)
+    imag_erank_flat: float = math.nan  # effective rank of <= 64 sampled flattened k = 1 targets [m, L·C]
 
     def __post_init__(self) -> None:
         _coerce_fields(self)
+
+
+IMAG_COLUMNS: tuple[str, ...] = tuple(f.name for f in fields(RouteRow) if f.name.startswith("imag_"))
+_IMAG_COUNTS = frozenset(f.name for f in fields(RouteRow) if f.name in IMAG_COLUMNS and str(f.type) == "int")
+
+
+def diagnostic_columns(diagnostics: Mapping[str, float]) -> dict[str, float]:
+    """The imag_* columns a plan's diagnostics fill (their names are the columns'; other names are not recorded;
+    a count that is not a whole number keeps its default 0)."""
+    out: dict[str, float] = {}
+    for name in IMAG_COLUMNS:
+        if name in diagnostics:
+            v = float(diagnostics[name])
+            if name in _IMAG_COUNTS and not (math.isfinite(v) and v.is_integer()):
+                continue
+            out[name] = v
+    return out
 
 
 @dataclass(frozen=True)

@@ -78,6 +78,7 @@ class EpisodeLog:
     frames: list[tuple[float, np.ndarray, Plan]] = field(default_factory=list)  # (t, bit-packed BEV, plan)
     request_t: list[float] = field(default_factory=list)  # [s] sim time of each planner call's observation
     effect_t: list[float] = field(default_factory=list)  # [s] sim time each plan took effect (latency: later)
+    diagnostics: dict[str, float] = field(default_factory=dict)  # the latest plan's Plan.diagnostics ({}: none came)
 
 
 def route_info(route: Route, suite: str, seed: int) -> RouteInfo:
@@ -215,6 +216,8 @@ class Episode:
         log.planner_ms.append(planner_ms)
         log.plan_modes.append(plan.mode)
         log.request_t.append(snap.t)
+        if plan.diagnostics is not None:  # a policy's running per-route aggregates: the latest are the route's
+            log.diagnostics = dict(plan.diagnostics)
         if self.cfg.record_frames and len(log.planner_ms) % FRAME_EVERY_PLANS == 1:
             log.frames.append((snap.t, np.packbits(obs.bev > 0, axis=0), plan))
         if self.latency.synchronous:

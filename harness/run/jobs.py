@@ -21,7 +21,7 @@ from harness.metrics.min_speed import MIN_SPEED_SUCCESS_PCT, scenario_windows
 from harness.metrics.scoring import PROFILES, RouteScore, score_route
 from harness.metrics.statuses import DIALECT_LB10, route_status
 from harness.records import InfractionEvent
-from harness.report.rows import RouteRow
+from harness.report.rows import RouteRow, diagnostic_columns
 from harness.route import Route
 from harness.run.dagger import HandoverSchedule, expert_steps
 from harness.run.episode import EpisodeConfig, EpisodeLog, route_info, run_episode
@@ -247,4 +247,5 @@ def make_row(job: RouteJob, suite: Suite, route: Route, log: EpisodeLog, score: 
         efficiency=efficiency(criteria.b2d_min_speed.values) if ran and criteria is not None else math.nan,
         smoothness=smoothness(np.asarray(log.ego_track, dtype=np.float64)) if log.ego_track else math.nan,
         latency=job_latency(job), reproducible=int(parse_latency(job_latency(job)).reproducible),
+        **diagnostic_columns(log.diagnostics),
     )

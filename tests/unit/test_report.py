@@ -111,6 +111,10 @@ NEW_ROUTE_COLUMNS = (
     "scenario_timeouts", "success", "efficiency", "smoothness",
     "suite_digest", "network_digest", "weights_digest", "harness_commit", "policy_kwargs",
     "latency", "reproducible", "suite_path",
+    "imag_segment_s", "imag_predictions", "imag_calls", "imag_calls_near", "imag_plan_gap_m",
+    "imag_nerr_rollout_k1", "imag_nerr_copy_k1", "imag_nerr_rollout_k2", "imag_nerr_copy_k2",
+    "imag_nerr_rollout_near_k1", "imag_nerr_copy_near_k1", "imag_nerr_rollout_near_k2", "imag_nerr_copy_near_k2",
+    "imag_target_var_k1", "imag_target_var_k2", "imag_erank", "imag_erank_flat",
 )
 
 
@@ -150,7 +154,7 @@ def test_round_trip_append_read(tmp_path: Path) -> None:
     for r in rows:
         append_route_row(path, r)
     back = read_route_rows(path)
-    assert back[0] == rows[0]  # no NaN in it: plain dataclass equality
+    assert same_row(back[0], rows[0])  # NaN only in the imag_* defaults
     assert back[1].route_id == 'odd, "quoted" id'
     assert back[1].DS == 0.1 + 0.2
     assert back[1].status == "Failed - Agent crashed: line1 line2"  # one line per row
@@ -209,6 +213,29 @@ def test_file_with_route_index_but_not_the_newer_columns_reads_defaults(tmp_path
     path.write_text(",".join(cols) + "\n" + ",".join(repr(v) if isinstance(v, float) else str(v) for v in values) + "\n")
     (back,) = read_route_rows(path)
     assert back.route_index == 4 and back.carla_town == "" and math.isnan(back.smoothness)
+
+
+def test_file_before_the_imagination_columns_reads_nan_and_zero_counts(tmp_path: Path) -> None:
+    path = tmp_path / "old_routes.csv"
+    row = make_row(route_index=2, suite_path="/x/ci.yaml")
+    cols = ROUTE_CSV_HEADER[:ROUTE_CSV_HEADER.index("imag_segment_s")]  # every column up to suite_path
+    values = [getattr(row, c) for c in cols]
+    path.write_text(",".join(cols) + "\n" + ",".join(repr(v) if isinstance(v, float) else str(v) for v in values) + "\n")
+    (back,) = read_route_rows(path)
+    assert back.suite_path == "/x/ci.yaml" and back.imag_calls == 0 and back.imag_calls_near == 0
+    assert math.isnan(back.imag_nerr_rollout_k1) and math.isnan(back.imag_erank) and math.isnan(back.imag_segment_s)
+
+
+def test_imagination_columns_come_from_plan_diagnostics_by_name() -> None:
+    from harness.report.rows import IMAG_COLUMNS, diagnostic_columns
+
+    assert diagnostic_columns({}) == {}
+    diag = {"imag_calls": 7.0, "imag_nerr_rollout_k1": 0.3, "imag_nerr_rollout_k3": 0.9, "other": 1.0}
+    assert diagnostic_columns(diag) == {"imag_calls": 7.0, "imag_nerr_rollout_k1": 0.3}, "unknown names dropped"
+    assert diagnostic_columns({"imag_calls": math.nan, "imag_calls_near": 2.5}) == {}, "counts must be whole"
+    row = make_row(**diagnostic_columns(diag))
+    assert row.imag_calls == 7 and type(row.imag_calls) is int and row.imag_nerr_rollout_k1 == 0.3
+    assert set(IMAG_COLUMNS) == {c for c in NEW_ROUTE_COLUMNS if c.startswith("imag_")}
 
 
 def _append_many(path: str, worker: int, n: int) -> None:

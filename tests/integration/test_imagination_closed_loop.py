@@ -1,0 +1,51 @@
+"""FutureX in Thinking mode (shipped default weights) drives the ``ci`` suite's route ci_00, seed 0, in its own
+planner process, and its routes.csv row gets finite imag_* columns: the diagnostics crossed the wire
+(PLAN_OK's optional part) and the harness recorded the last plan's.
+
+The episode stops after STOP_S of simulated time (``RouteJob.stop_s``, as replay does): 40 s is ≈ 400
+planning calls, of which those older than 4 s (K = 2 segments of 2 s) are scored. Measured on the full route
+(seed 0): imag_nerr_rollout_k1 ≈ 0.3–0.5 against imag_nerr_copy_k1 ≈ 0.3–0.6 (README / docs/imagination.md);
+the bounds here only pin what any working run shows: finite, positive, normalised errors of the right size,
+an uncollapsed latent, and the counts adding up.
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import pytest
+
+from harness.report.rows import IMAG_COLUMNS
+from harness.run.jobs import JobResult, RouteJob, execute_job
+
+pytestmark = pytest.mark.integration
+
+CI_SUITE = Path(__file__).resolve().parents[2] / "networks" / "ci.yaml"
+STOP_S = 40.0  # [s] simulated time driven
+PLANNER_TIMEOUT_S = 30.0  # [s] generous: latency is not what this test pins
+
+
+@pytest.fixture(scope="module")
+def thinking() -> JobResult:
+    job = RouteJob(str(CI_SUITE), "ci_00", 0, "futurex", "thinking", "longest6", planner_process=True,
+                   planner_timeout_s=PLANNER_TIMEOUT_S, stop_s=STOP_S)
+    return execute_job(job)
+
+
+def test_futurex_thinking_fills_every_imagination_column_through_the_planner_process(thinking: JobResult) -> None:
+    row = thinking.row
+    assert not row.reason, row.reason
+    assert row.think_ratio > 0.9
+    for name in IMAG_COLUMNS:
+        assert math.isfinite(getattr(row, name)), f"{name} = {getattr(row, name)}"
+    assert row.imag_segment_s == 2.0  # K = 2, N = 4 waypoints of 0.5 s
+    n_plans = math.ceil((row.ticks - 1) / 2)
+    assert row.imag_predictions <= n_plans and row.imag_calls <= row.imag_predictions
+    assert row.imag_calls >= row.imag_predictions - 45, "all but the last 4 s (and creep plans) are scored"
+    assert 0 <= row.imag_calls_near <= row.imag_calls and row.imag_plan_gap_m >= 0.0
+    for k in (1, 2):
+        assert 0.0 < getattr(row, f"imag_nerr_rollout_k{k}") < 3.0
+        assert 0.0 <= getattr(row, f"imag_nerr_copy_k{k}") < 3.0
+        assert getattr(row, f"imag_target_var_k{k}") > 1.0, "a collapsed latent would have almost no variance"
+    assert 2.0 < row.imag_erank <= 128.0 and 1.0 < row.imag_erank_flat <= 64.0
