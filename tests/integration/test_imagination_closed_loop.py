@@ -1,6 +1,7 @@
 """FutureX in Thinking mode (shipped default weights) drives the ``ci`` suite's route ci_00, seed 0, in its own
-planner process, and its routes.csv row gets finite imag_* columns: the diagnostics crossed the wire
-(PLAN_OK's optional part) and the harness recorded the last plan's.
+planner process, and its routes.csv row gets finite imag_* columns (the near-agreement ones only where a
+call had w and w_ref within 0.5 m: with the default weights they differ by ≈ 3 m, so those are NaN): the
+diagnostics crossed the wire (PLAN_OK's optional part) and the harness recorded the last plan's.
 
 The episode stops after STOP_S of simulated time (``RouteJob.stop_s``, as replay does): 40 s is ≈ 400
 planning calls, of which those older than 4 s (K = 2 segments of 2 s) are scored. Measured on the full route
@@ -37,8 +38,12 @@ def test_futurex_thinking_fills_every_imagination_column_through_the_planner_pro
     row = thinking.row
     assert not row.reason, row.reason
     assert row.think_ratio > 0.9
+    near = [c for c in IMAG_COLUMNS if "_near_" in c]
     for name in IMAG_COLUMNS:
-        assert math.isfinite(getattr(row, name)), f"{name} = {getattr(row, name)}"
+        if name in near and row.imag_calls_near == 0:  # the default weights' w and w_ref differ by ≈ 3 m
+            assert math.isnan(getattr(row, name)), f"{name} = {getattr(row, name)} without a near call"
+        else:
+            assert math.isfinite(getattr(row, name)), f"{name} = {getattr(row, name)}"
     assert row.imag_segment_s == 2.0  # K = 2, N = 4 waypoints of 0.5 s
     n_plans = math.ceil((row.ticks - 1) / 2)
     assert row.imag_predictions <= n_plans and row.imag_calls <= row.imag_predictions

@@ -323,3 +323,25 @@ def test_policy_whose_reset_raises_fails_its_row_before_the_first_tick() -> None
     assert log.status.startswith("Failed - "), log.status
     assert "ValueError: no weights for fake_00" in failure_words(log)
     assert log.ticks == 0 and policy.times == [] and "snapshot" not in world.calls
+
+
+# ---------------------------------------------------------------- plan diagnostics
+
+
+class Diagnosing(Ahead):
+    """Reports a running count as Plan.diagnostics on all but every third plan."""
+
+    def plan(self, obs: Observation) -> Plan:
+        plan = super().plan(obs)
+        n = len(self.times)
+        return plan if n % 3 == 0 else Plan(plan.waypoints, diagnostics={"imag_calls": float(n)})
+
+
+def test_the_log_keeps_the_latest_plan_diagnostics_and_none_without_them() -> None:
+    policy = Diagnosing()
+    log, _, _ = drive(straight(60.0), policy)
+    n = len(policy.times)
+    last_with = max(i for i in range(1, n + 1) if i % 3)
+    assert log.diagnostics == {"imag_calls": float(last_with)}, "a plan without diagnostics keeps the last ones"
+    log, _, _ = drive(straight(60.0), Ahead())
+    assert log.diagnostics == {}
