@@ -4,8 +4,9 @@ call had w and w_ref within 0.5 m: with the default weights they differ by ≈ 3
 diagnostics crossed the wire (PLAN_OK's optional part) and the harness recorded the last plan's.
 
 The episode stops after STOP_S of simulated time (``RouteJob.stop_s``, as replay does): 40 s is ≈ 400
-planning calls, of which those older than 4 s (K = 2 segments of 2 s) are scored. Measured on the full route
-(seed 0): imag_nerr_rollout_k1 ≈ 0.3–0.5 against imag_nerr_copy_k1 ≈ 0.3–0.6 (README / docs/imagination.md);
+planning calls, of which those older than 4 s (K = 2 segments of 2 s) are scored: 12 s wall here. Measured on
+the full route (seed 0): imag_nerr_rollout_k1 0.301 against imag_nerr_copy_k1 0.366, k2 0.632 vs 0.749
+(docs/imagination.md);
 the bounds here only pin what any working run shows: finite, positive, normalised errors of the right size,
 an uncollapsed latent, and the counts adding up.
 """
@@ -45,7 +46,7 @@ def test_futurex_thinking_fills_every_imagination_column_through_the_planner_pro
         else:
             assert math.isfinite(getattr(row, name)), f"{name} = {getattr(row, name)}"
     assert row.imag_segment_s == 2.0  # K = 2, N = 4 waypoints of 0.5 s
-    n_plans = math.ceil((row.ticks - 1) / 2)
+    n_plans = row.ticks // 2 + 1  # one plan every 2 ticks (plan_every), the first tick included
     assert row.imag_predictions <= n_plans and row.imag_calls <= row.imag_predictions
     assert row.imag_calls >= row.imag_predictions - 45, "all but the last 4 s (and creep plans) are scored"
     assert 0 <= row.imag_calls_near <= row.imag_calls and row.imag_plan_gap_m >= 0.0
