@@ -21,7 +21,7 @@ averages the same calls):
 - for the effective rank of the k = 1 targets: the exact token scatter Σ x xᵀ [C, C] and Σ x [C] over
   their n·L token rows, and a bounded, deterministic sample (every s-th scored call, s doubling when the
   sample is full) of the flattened targets [L·C]. Both ranks are refreshed at 2, 4, 8 and 16 scored calls,
-  then every ``ERANK_EVERY`` = 16, so the route's value may miss its last ≤ 15 scored calls:
+  then every ``ERANK_EVERY`` = 64, so the route's value may miss its last ≤ 63 scored calls (of ~500-1300):
   an eigen-decomposition per planning call would cost milliseconds of planner time.
 
 nerr_k = mean ‖p − ẑ^(k)‖² / V_k, so predicting the targets' mean scores 1 and a perfect rollout 0, and a
@@ -44,7 +44,8 @@ import numpy as np
 NEAR_AGREE_M = 0.5  # [m] w and w_ref "nearly agree": mean (x, y) distance over the T poses below this
 MAX_PENDING = 256  # predictions waiting for targets (K·N·0.5 s / planning period = 40 at K = 2, 10 Hz)
 RANK_SAMPLE_ROWS = 64  # flattened k = 1 targets kept for the flat effective rank
-ERANK_EVERY = 16  # the effective ranks are refreshed every this many scored calls (eigen-decompositions cost ms)
+ERANK_EVERY = 64  # the effective ranks are refreshed every this many scored calls (the flat rank's Gram costs ~10 ms)
+TOKEN_BATCH = 16  # k = 1 targets buffered per update of the running token scatter (one matrix product)
 TIME_EPS_S = 1e-6  # [s] float rounding of observation times
 
 
@@ -178,7 +179,7 @@ class ImaginationTracker:
             self.sum_t[k] = self.sum_t[k] + tgt
             self.sum_t2[k] += float(np.square(tgt).sum())
         self.tok_buf.append(p.targets[0].astype(np.float64))  # [L, C] the k = 1 target
-        if len(self.tok_buf) >= ERANK_EVERY:
+        if len(self.tok_buf) >= TOKEN_BATCH:
             self._flush_tokens()
         if self.n % self.sample_every == 0:
             self._sample(p.targets[0].reshape(-1))
@@ -234,10 +235,10 @@ class ImaginationTracker:
         return effective_rank_from_eigs(np.linalg.eigvalsh(x @ x.T))  # the centred Gram's eigenvalues [m]
 
     def _eranks(self) -> tuple[float, float]:
-        """(token, flat) effective ranks, refreshed at 2, 4, 8, 16 scored calls, then every ERANK_EVERY."""
+        """(token, flat) effective ranks, refreshed at 2, 4, 8, 16, 32, 64 scored calls, then every ERANK_EVERY."""
         n, token, flat = self._ranks
         last = max(n, 0)
-        if self.n >= 2 and (last < 2 or self.n - last >= min(ERANK_EVERY, last)):  # at 2, 4, 8, 16, then every 16
+        if self.n >= 2 and (last < 2 or self.n - last >= min(ERANK_EVERY, last)):  # at 2, 4, ..., 64, then every 64
             n, token, flat = self.n, self.erank_token(), self.erank_flat()
             self._ranks = (n, token, flat)
         return token, flat
