@@ -20,7 +20,7 @@ averages the same calls):
 - the targets' Σẑ [L, C] and Σ‖ẑ‖² per k, for their total variance V_k = Σ_d Var(ẑ_d) (population);
 - for the effective rank of the k = 1 targets: the exact token scatter Σ x xᵀ [C, C] and Σ x [C] over
   their n·L token rows, and a bounded, deterministic sample (every s-th scored call, s doubling when the
-  sample is full) of the flattened targets [L·C]. Both ranks are refreshed at 2, 4, 8 and 16 scored calls,
+  sample is full) of the flattened targets [L·C]. Both ranks are refreshed at 2, 4, 8, 16, 32 and 64 scored calls,
   then every ``ERANK_EVERY`` = 64, so the route's value may miss its last ≤ 63 scored calls (of ~500-1300):
   an eigen-decomposition per planning call would cost milliseconds of planner time.
 
