@@ -115,14 +115,16 @@ IMAG_COLUMNS: tuple[str, ...] = tuple(f.name for f in fields(RouteRow) if f.name
 _IMAG_COUNTS = frozenset(f.name for f in fields(RouteRow) if f.name in IMAG_COLUMNS and str(f.type) == "int")
 
 
-def diagnostic_columns(diagnostics: Mapping[str, float]) -> dict[str, float]:
+def diagnostic_columns(diagnostics: Mapping[str, float]) -> dict[str, Any]:
     """The imag_* columns a plan's diagnostics fill (their names are the columns'; other names are not recorded;
-    a count that is not a whole number keeps its default 0)."""
-    out: dict[str, float] = {}
+    counts become ints, and a count that is not a whole number keeps its default 0)."""
+    out: dict[str, Any] = {}
     for name in IMAG_COLUMNS:
         if name in diagnostics:
             v = float(diagnostics[name])
-            if name in _IMAG_COUNTS and not (math.isfinite(v) and v.is_integer()):
+            if name in _IMAG_COUNTS:
+                if math.isfinite(v) and v.is_integer():
+                    out[name] = int(v)
                 continue
             out[name] = v
     return out
