@@ -156,7 +156,8 @@ def test_reset_forgets_the_route_and_the_summary_names_the_row_columns() -> None
     s = tr.summary()
     assert set(IMAG_COLUMNS) <= set(s), "every routes.csv imag_* column is a diagnostic of K = 2"
     cols = diagnostic_columns(s)
-    assert cols["imag_calls"] == 20 and all(isinstance(v, float) for v in cols.values())
+    assert cols["imag_calls"] == 20 and isinstance(cols["imag_calls"], int)
+    assert all(isinstance(v, float) for k, v in cols.items() if k not in ("imag_calls", "imag_calls_near", "imag_predictions", "imag_missed"))
     tr.reset()
     s = tr.summary()
     assert s["imag_calls"] == 0 and math.isnan(s["imag_nerr_rollout_k1"]) and not tr.pending
