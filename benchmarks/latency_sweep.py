@@ -72,13 +72,26 @@ def run_all(args: argparse.Namespace) -> dict[tuple[str, str], list[RouteRow]]:
     for cell, policy, mode in CELLS:
         for s in settings_for(cell, args.fixed_ms, args.auto_thinking_ms, args.measured):
             out = args.out / cell / s.slug
-            if not args.report_only:
+            if not args.report_only and not _complete(out, args):
                 print(f"== {cell} ({policy}:{mode}) latency {s.latency} -> {out}", flush=True)
                 run_suite(RunRequest(routes=args.routes, policy=policy, mode=mode, seeds=args.seeds,
                                      route_ids=args.route_ids, workers=args.workers, out=out, resume=True, latency=s.latency, quiet=True))
             if (out / "routes.csv").is_file():
                 rows[(cell, s.latency)] = [r for r in read_route_rows(out / "routes.csv") if r.seed in args.seeds]
     return rows
+
+
+def _complete(out: Path, args: argparse.Namespace) -> bool:
+    """True when OUT/routes.csv already holds every (route, seed) of the sweep: such a cell is not run again, so
+    the sweep continues after a commit (``--resume`` refuses rows of another harness commit, rightly, but a finished
+    cell needs nothing resumed; a half-finished one from another commit must be removed and run again)."""
+    from harness.suite import load_suite, resolve_suite_path
+
+    if not (out / "routes.csv").is_file():
+        return False
+    ids = args.route_ids or tuple(r.id for r in load_suite(resolve_suite_path(args.routes)).routes)
+    have = {(r.route_id, r.seed) for r in read_route_rows(out / "routes.csv")}
+    return all((rid, seed) in have for rid in ids for seed in args.seeds)
 
 
 def _cmp(a: list[RouteRow], b: list[RouteRow], na: str, nb: str) -> Comparison:

@@ -193,7 +193,8 @@ def main(args: argparse.Namespace) -> int:
           f"{len(times['tick_total'])} ticks")
     rows = [_stats_row(name, times[name]) for name in COMPONENTS]
     plan_every = load_suite(routes).plan_every
-    rows.append(_episode_tick_row(times, plan_every))
+    episode_tick = _episode_tick_row(times, plan_every)
+    rows.append(episode_tick)
     if not args.ticks_only:
         from policies.futurex.latency import forward_latency_ms  # torch, only for this part
 
@@ -204,7 +205,8 @@ def main(args: argparse.Namespace) -> int:
         print(f"{r['component']:<24} {r['median_ms']:>10.3f} {r['p95_ms']:>8.3f}")
     rtf = 0.05e3 / float(np.median(times["tick_total"]))
     print(f"harness real-time factor without planner: {rtf:.1f}x (20 Hz ticks, BEV every tick, one core); "
-          f"{0.05e3 / float(rows[-1]['median_ms']):.1f}x with the BEV every {plan_every} ticks as an episode renders it")
+          f"{0.05e3 / float(episode_tick['median_ms']):.1f}x with the BEV every {plan_every} ticks as an "  # type: ignore[arg-type]
+          "episode renders it")
     scaling: list[dict[str, object]] = []
     loop: list[dict[str, object]] = []
     if not args.ticks_only:
