@@ -72,6 +72,8 @@ def run_all(args: argparse.Namespace) -> dict[tuple[str, str], list[RouteRow]]:
     for cell, policy, mode in CELLS:
         for s in settings_for(cell, args.fixed_ms, args.auto_thinking_ms, args.measured):
             out = args.out / cell / s.slug
+            if f"{cell}/{s.slug}" in args.skip:
+                continue
             if not args.report_only and not _complete(out, args):
                 print(f"== {cell} ({policy}:{mode}) latency {s.latency} -> {out}", flush=True)
                 run_suite(RunRequest(routes=args.routes, policy=policy, mode=mode, seeds=args.seeds,
@@ -200,6 +202,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     p.add_argument("--fixed-ms", type=_floats, default=[50.0, 100.0, 200.0, 400.0])
     p.add_argument("--auto-thinking-ms", type=_floats, default=[100.0, 200.0, 400.0])
     p.add_argument("--measured", type=_floats, default=[10.0, 30.0])
+    p.add_argument("--skip", type=lambda s: {x for x in s.split(",") if x}, default=set(),
+                   help="CELL/SETTING directories not to run now, e.g. Auto/fixed-200 (the report uses what exists)")
     p.add_argument("--report-only", action="store_true", help="only rebuild the report from OUT")
     args = p.parse_args(argv)
     rows = run_all(args)
