@@ -61,18 +61,6 @@ class Latents:
     rollout_wgt: torch.Tensor  # [K, N, L, C] W rolled out on the expert's plan w_gt (diagnostic)
 
 
-def rollout(model: FutureX, z0: torch.Tensor, plan: torch.Tensor) -> list[torch.Tensor]:
-    """z^(1..K), each [B, L, C], from z0 [B, L, C] and a plan [B, T, 3] (as FutureX.think, without S)."""
-    assert model.traj_encoder is not None and model.world is not None
-    cfg = model.cfg
-    segs = plan.reshape(plan.shape[0], cfg.segments, cfg.seg_len, 3)  # [B, K, N, 3]
-    c = model.traj_encoder(segs)  # [B, K, C]
-    chain = [z0]
-    for k in range(cfg.segments):
-        chain.append(model.world(chain[-1], c[:, k:k + 1]))  # [B, L, C]
-    return chain[1:]
-
-
 @torch.no_grad()
 def collect_latents(model: FutureX, data: DatasetArrays, idx: np.ndarray, batch_size: int = 64) -> Latents:
     """Encode frames ``idx`` and their K future frames; roll W out on w and on w_gt."""
@@ -85,8 +73,8 @@ def collect_latents(model: FutureX, data: DatasetArrays, idx: np.ndarray, batch_
         w = model.policy(z0)  # [B, T, 3]
         z0s.append(z0)
         tgts.append(torch.stack([model.encode(*f) for f in b["future"]]))  # [K, B, L, C]
-        rws.append(torch.stack(rollout(model, z0, w)))  # [K, B, L, C]
-        rgts.append(torch.stack(rollout(model, z0, b["w_gt"])))  # [K, B, L, C]
+        rws.append(torch.stack(model.rollout(z0, w)))  # [K, B, L, C]
+        rgts.append(torch.stack(model.rollout(z0, b["w_gt"])))  # [K, B, L, C]
     return Latents(torch.cat(z0s), torch.cat(tgts, 1), torch.cat(rws, 1), torch.cat(rgts, 1))
 
 

@@ -118,13 +118,7 @@ class TargetStats:
 
 def rollout(model: FutureX, z0: torch.Tensor, plan: torch.Tensor) -> list[torch.Tensor]:
     """z^(1..K) [B, L, C] each, from z0 [B, L, C] and a plan [B, T, 3] (detached), as FutureX.think."""
-    assert model.traj_encoder is not None and model.world is not None
-    cfg = model.cfg
-    c = model.traj_encoder(plan.detach().reshape(plan.shape[0], cfg.segments, cfg.seg_len, 3))  # [B, K, C]
-    chain = [z0]
-    for k in range(cfg.segments):
-        chain.append(model.world(chain[-1], c[:, k:k + 1]))  # [B, L, C]
-    return chain[1:]
+    return model.rollout(z0, plan.detach())
 
 
 def step_loss(model: FutureX, target_enc: torch.nn.Module, b: dict, v: Variant, stats: TargetStats,
