@@ -44,7 +44,7 @@ from imagination_error import (  # benchmarks/ (script dir)
 )
 
 from policies.futurex.data import DatasetArrays, split_by_route, thin_standing
-from policies.futurex.losses import auto_loss, improvement_ratio, think_flag, traj_loss, wrap_angle
+from policies.futurex.losses import auto_loss, improvement_ratio, think_flag, traj_l1, traj_loss
 from policies.futurex.model import FutureX, FutureXConfig, LatentWorldModel, TrajectoryEncoder
 from policies.futurex.policy import load_checkpoint
 from policies.futurex.train import Batcher, load_caches, root_cache
@@ -89,15 +89,6 @@ VARIANTS = {
 }
 
 
-def weighted_traj_l1(w: torch.Tensor, w_gt: torch.Tensor, pose_w: torch.Tensor | None) -> torch.Tensor:
-    """Per-sample L1 [B] over T × 3 (heading wrapped), poses weighted by pose_w [T] (mean 1) or alike."""
-    diff = w - w_gt  # [B, T, 3]
-    diff = torch.cat([diff[..., :2], wrap_angle(diff[..., 2:])], dim=-1).abs()  # [B, T, 3]
-    if pose_w is not None:
-        diff = diff * pose_w[None, :, None]
-    return diff.mean(dim=(1, 2))  # [B]
-
-
 class TargetStats:
     """Running (EMA) per-entry mean and variance of the latent targets, for the scale-free "nmse" L_lat."""
 
@@ -137,8 +128,8 @@ def step_loss(model: FutureX, target_enc: torch.nn.Module, b: dict, v: Variant, 
     w_ref_s = w.detach() + offsets if v.decouple_beta else w_ref  # what the e_ref terms see
     with torch.no_grad():
         z_t = [target_enc(*f) for f in b["future"]]  # K × [B, L, C] detached targets
-    e_init = weighted_traj_l1(w, w_gt, pose_w)  # [B]
-    e_ref = weighted_traj_l1(w_ref_s, w_gt, pose_w)  # [B]
+    e_init = traj_l1(w, w_gt, pose_w)  # [B]
+    e_ref = traj_l1(w_ref_s, w_gt, pose_w)  # [B]
     g = think_flag(improvement_ratio(e_init, e_ref))  # [B]
     l_traj = traj_loss(e_init, e_ref, g) if not v.decouple_beta else (e_init.mean() + (g * e_ref).mean())
     tv = stats.update(torch.stack(z_t).flatten(0, 1)) if v.latent_loss == "nmse" else 1.0
@@ -173,7 +164,7 @@ def evaluate(model: FutureX, data: DatasetArrays, val_idx: np.ndarray, batch_siz
         assert out.w_ref is not None
         for name, p in (("w", out.w), ("wref", out.w_ref)):
             v_p = (p[:, 1, :2] - p[:, 0, :2]).norm(dim=-1) / PLAN_DT_S  # [B] [m/s]
-            parts = {f"l1_{name}": weighted_traj_l1(p, gt, None), f"l1near_{name}": (p[:, :2] - gt[:, :2]).abs().mean((1, 2)),
+            parts = {f"l1_{name}": traj_l1(p, gt, None), f"l1near_{name}": (p[:, :2] - gt[:, :2]).abs().mean((1, 2)),
                      f"speed_err_{name}": (v_p - v_gt).abs(), f"speed_bias_{name}": v_p - v_gt}
             for k, t in parts.items():
                 sums[k] = sums.get(k, 0.0) + float(t.sum())
@@ -399,7 +390,7 @@ def inspect(weights: Path, data: DatasetArrays, train_idx: np.ndarray, val_idx: 
         w_ref = w + model.summarizer([z0, *chain], w.detach())  # [B, T, 3]
         with torch.no_grad():
             z_t = [model.encode(*f) for f in b["future"]]
-        e_init, e_ref = weighted_traj_l1(w, b["w_gt"], None), weighted_traj_l1(w_ref, b["w_gt"], None)  # [B]
+        e_init, e_ref = traj_l1(w, b["w_gt"], None), traj_l1(w_ref, b["w_gt"], None)  # [B]
         g = think_flag(improvement_ratio(e_init, e_ref))
         l_traj = traj_loss(e_init, e_ref, g) + beta * e_ref.mean()
         l_lat = 0.1 * torch.stack([(zp - zt).abs().mean() for zp, zt in zip(chain, z_t)]).mean()
@@ -417,11 +408,11 @@ def inspect(weights: Path, data: DatasetArrays, train_idx: np.ndarray, val_idx: 
             z_t = [model.encode(*f) for f in b["future"]]
             chains = {"rollout_w": rollout(model, z0, w), "rollout_wgt": rollout(model, z0, b["w_gt"]),
                       "copy_z0": [z0] * cfg.segments, "oracle_future": z_t}
-            acc["l1_w"] = acc.get("l1_w", 0.0) + float(weighted_traj_l1(w, b["w_gt"], None).sum())
+            acc["l1_w"] = acc.get("l1_w", 0.0) + float(traj_l1(w, b["w_gt"], None).sum())
             for name, ch in chains.items():
                 w_ref = w + model.summarizer([z0, *ch], w)  # [B, T, 3]
                 acc[f"l1_wref_{name}"] = acc.get(f"l1_wref_{name}", 0.0) + float(
-                    weighted_traj_l1(w_ref, b["w_gt"], None).sum())
+                    traj_l1(w_ref, b["w_gt"], None).sum())
     row: dict[str, object] = {"weights": weights.stem, "beta": beta} | sums | {k: v / len(vi) for k, v in acc.items()}
     rows.append(row)
     print(json.dumps(row), file=sys.stderr, flush=True)

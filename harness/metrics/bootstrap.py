@@ -221,6 +221,14 @@ def bootstrap_mean(
     return Interval(estimate, low, high, level, method, _held_fixed_note(layout.sizes, design))
 
 
+def _ratio_inputs(numer: npt.ArrayLike, denom: npt.ArrayLike, suffix: str) -> tuple[FloatArray, FloatArray]:
+    """Finite float [n] numerators and denominators of equal length, named ``numer<suffix>`` in errors."""
+    num, den = finite_values(numer, f"numer{suffix}"), finite_values(denom, f"denom{suffix}")
+    if num.size != den.size:
+        raise ValueError(f"numer{suffix} has {num.size} entries, denom{suffix} {den.size}")
+    return num, den
+
+
 def bootstrap_ratio(
     numer: npt.ArrayLike,
     denom: npt.ArrayLike,
@@ -243,9 +251,7 @@ def bootstrap_ratio(
     expand as in ``bootstrap_mean``, with residuals numer - ratio * denom.
     """
     _check_boot(design, level, n_boot)
-    num, den = finite_values(numer, "numer"), finite_values(denom, "denom")
-    if num.size != den.size:
-        raise ValueError(f"numer has {num.size} entries, denom {den.size}")
+    num, den = _ratio_inputs(numer, denom, "")
     method = _method(design, n_boot, seed, expand) + " (ratio of sums)"
     if num.size == 0 or float(np.sum(den)) == 0.0:
         return Interval(math.nan, math.nan, math.nan, level, method, "denominator sums to 0: ratio undefined")
@@ -263,13 +269,6 @@ def bootstrap_ratio(
     tail = _tail(num - ratio * den, codes, design, level, expand)
     low, high = _percentile_bounds(scale * sums[0] / sums[1], tail)
     return Interval(scale * ratio, low, high, level, method, _held_fixed_note(layout.sizes, design))
-
-
-def _ratio_inputs(numer: npt.ArrayLike, denom: npt.ArrayLike, side: str) -> tuple[FloatArray, FloatArray]:
-    num, den = finite_values(numer, f"numer_{side}"), finite_values(denom, f"denom_{side}")
-    if num.size != den.size:
-        raise ValueError(f"numer_{side} has {num.size} entries, denom_{side} {den.size}")
-    return num, den
 
 
 def paired_ratio_difference(
@@ -297,8 +296,8 @@ def paired_ratio_difference(
     leaves the interval undefined or a replicate has an empty denominator.
     """
     _check_boot(design, level, n_boot)
-    na, da = _ratio_inputs(numer_a, denom_a, "a")
-    nb, db = _ratio_inputs(numer_b, denom_b, "b")
+    na, da = _ratio_inputs(numer_a, denom_a, "_a")
+    nb, db = _ratio_inputs(numer_b, denom_b, "_b")
     if na.size != nb.size:
         raise ValueError(f"A has {na.size} pairs, B {nb.size}")
     method = _method(design, n_boot, seed, expand) + " (paired difference of ratios of sums)"
@@ -364,8 +363,8 @@ def unpaired_ratio_difference(
     either side alone leaves the design undefined.
     """
     _check_boot(design, level, n_boot)
-    na, da = _ratio_inputs(numer_a, denom_a, "a")
-    nb, db = _ratio_inputs(numer_b, denom_b, "b")
+    na, da = _ratio_inputs(numer_a, denom_a, "_a")
+    nb, db = _ratio_inputs(numer_b, denom_b, "_b")
     method = _method(design, n_boot, seed, expand) + " (unpaired difference of ratios of sums)"
     if na.size == 0 or nb.size == 0 or float(np.sum(da)) == 0.0 or float(np.sum(db)) == 0.0:
         return Interval(math.nan, math.nan, math.nan, level, method, "a denominator sums to 0: ratio undefined")
