@@ -26,7 +26,7 @@ import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import ClassVar
+from typing import ClassVar, TypeVar
 
 import cv2
 import numpy as np
@@ -148,8 +148,12 @@ def pose_to_pixel(spec: BevSpec, x_ego: float, y_ego: float) -> tuple[float, flo
     return spec.ego_col - y_ego / spec.m_per_px, spec.ego_row - x_ego / spec.m_per_px
 
 
-def pixel_to_pose(spec: BevSpec, col: float, row: float) -> tuple[float, float]:
-    """(col, row) [px] -> ego-frame point (x forward, y left) [m]; inverse of pose_to_pixel."""
+_Px = TypeVar("_Px", float, np.ndarray)
+
+
+def pixel_to_pose(spec: BevSpec, col: _Px, row: _Px) -> tuple[_Px, _Px]:
+    """(col, row) [px] -> ego-frame point (x forward, y left) [m]; inverse of pose_to_pixel. Scalars or
+    float arrays of one shape (then arrays of that shape)."""
     return (spec.ego_row - row) * spec.m_per_px, (spec.ego_col - col) * spec.m_per_px
 
 

@@ -107,6 +107,14 @@ class ScenarioDirector:
             return 0.0
         return CONTROL_LOSS_AMPLITUDE * math.sin(2.0 * math.pi * (t - t0) / CONTROL_LOSS_S * 1.5)
 
+    def walking_speeds(self) -> dict[str, float]:
+        """[m/s] the speed of each scripted actor the director moves itself with moveToXY (the crossing
+        pedestrians), by id. SUMO reports speed 0 for a moved person; its heading is already the walking
+        direction (moveToXY sets the angle). The world reports this speed instead, so the autopilot's guard
+        sees a scripted crosser walk as it sees a background pedestrian (one rule per kind)."""
+        return {act.actor: PED_SPEED for act in self.active
+                if act.spec.type == "ped_crossing" and act.actor and act.state != "done"}
+
     def obstacles(self) -> Boxes:
         if not self.static_boxes:
             return Boxes.empty()

@@ -10,6 +10,7 @@ hand over, close) around one libsumo simulation.
 from __future__ import annotations
 
 import math
+import re
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -22,7 +23,7 @@ from harness.route import Route
 from harness.sense.observation import RouteTracker
 from harness.suite import ScenarioSpec
 from harness.sumo.frames import centre_from_front, front_from_centre, sumo_angle_from_yaw, yaw_from_sumo_angle
-from harness.sumo.guard import autopilot_hazard
+from harness.sumo.guard import OBSTACLE_MARGIN_M, autopilot_hazard, obstacles_in_path
 from harness.sumo.scenarios import ScenarioDirector
 from harness.sumo.traffic import STREAM_SCENARIOS, BackgroundTraffic, actor_stream
 
@@ -36,6 +37,11 @@ EGO_START_OFFSET_POINTS = 3  # [route points = m] the ego's centre starts this f
 GUARD_PATH_M = 60  # [m] route ahead the autopilot's guard watches: 4 s at up to 15 m/s; faster (town05's
 #                    22.2 m/s ring) its predicted course stops at the path's end
 EGO_AUTOPILOT_DECEL = 6.0  # [m/s^2] comfortable-hard braking of the autopilot ego
+AVOID_AHEAD_M = 45.0  # [m] an obstacle in the autopilot ego's lane this far ahead of its centre: change lanes
+AVOID_MIN_AHEAD_M = 2.45 + OBSTACLE_MARGIN_M  # [m] ... (at least the guard's standstill reach, so a held ego too)
+AVOID_HOLD_S = 1.0  # [s] each lane-change request keeps the lane this long (renewed every tick until past it)
+AVOID_PAST_M = 3.0  # [m] the request ends once the obstacle's front is this far behind the ego's rear
+CROSSING_EDGE = re.compile(r"^:.+_c\d+$")  # netconvert's id of a pedestrian crossing (an internal edge)
 CROSSING_SCENARIO_PREFIXES = ("scn_runner", "scn_cross")  # scenario cars that break the rules across the ego's path
 CONTINUATION_EDGES = 3  # edges appended to the ego's SUMO route beyond the route's end
 SUMO_PED_LENGTH_M = 0.215  # [m] SUMO's DEFAULT_PEDTYPE
@@ -123,6 +129,8 @@ class World:
         self._route: Route | None = None
         self._autopilot_held = False  # the guard holds the autopilot ego
         self._guard_tracker: RouteTracker | None = None  # the autopilot ego's progress along its route
+        self._crossings: list[tuple[np.ndarray, float]] | None = None  # pedestrian crossings, read on first guard call
+        self._avoid: tuple[str, int] | None = None  # (edge, lane index) the autopilot ego keeps to pass an obstacle
         self._sumo_edges: list[str] = []  # the ego's SUMO route: ours plus a continuation
         self._lane_len: dict[str, float] = {}
         self._steps_since_route_check = 0
@@ -223,6 +231,7 @@ class World:
             v.setSpeed(EGO_ID, -1.0)
             self._guard_tracker = RouteTracker(self._route, index=int(route_index))
             self._autopilot_held = False
+            self._avoid = None
             self.controlled = False
             return True
         v.setSpeed(EGO_ID, -1.0)  # release a guard hold
@@ -344,7 +353,7 @@ class World:
                 collisions.append((other, "pedestrian" if other in persons else "vehicle"))
         snap = Snapshot(
             t=self.time, ego=ego, ego_lane=lane, link_ahead=link,
-            vehicles=self._boxes(veh), pedestrians=self._boxes(ped), obstacles=self._obstacles(obs),
+            vehicles=self._boxes(veh), pedestrians=self._pedestrians(ped), obstacles=self._obstacles(obs),
             tls_states=tls_states, sumo_collisions=tuple(collisions),
         )
         if not self.controlled:
@@ -360,10 +369,92 @@ class World:
             self._guard_tracker.update(snap.ego)
             i = self._guard_tracker.index
             path = self._guard_tracker.route.points[i: i + GUARD_PATH_M + 1]  # [P, 2] the route ahead [m]
-        hazard = autopilot_hazard(snap.ego, snap.pedestrians, scripted, snap.obstacles, snap.vehicles, path)
+        self._avoid_obstacle(snap, path)
+        hazard = autopilot_hazard(snap.ego, snap.pedestrians, scripted, snap.obstacles, snap.vehicles, path,
+                                  self._crossings_near(snap.ego) if len(snap.pedestrians) else (),
+                                  in_junction=snap.ego_lane.startswith(":"),
+                                  junction_end_m=self._junction_end(snap.link_ahead))
         if hazard != self._autopilot_held:
             self.sim.vehicle.setSpeed(EGO_ID, 0.0 if hazard else -1.0)
             self._autopilot_held = hazard
+
+    def _junction_end(self, link: LinkAhead | None) -> float | None:
+        """[m] from the ego's front bumper to the far end of the link's internal lane (None without a link)."""
+        if link is None:
+            return None
+        if link.via_lane and link.via_lane not in self._lane_len:
+            self._lane_len[link.via_lane] = self.sim.lane.getLength(link.via_lane)
+        return link.dist + self._lane_len.get(link.via_lane, 0.0)
+
+    def _crossings_near(self, ego: EgoState) -> list[tuple[np.ndarray, float]]:
+        """(centreline float [K, 2] [m], width [m]) of the pedestrian crossings within GUARD_PATH_M of the ego."""
+        if self._crossings is None:
+            self._crossings = []
+            for e in self.sim.edge.getIDList():
+                if CROSSING_EDGE.match(e):
+                    lane = f"{e}_0"
+                    shape = np.asarray(self.sim.lane.getShape(lane), dtype=np.float64)  # [K, 2]
+                    if len(shape) >= 2:
+                        self._crossings.append((shape, float(self.sim.lane.getWidth(lane))))
+        xy = np.array([ego.x, ego.y])
+        return [c for c in self._crossings if np.linalg.norm(c[0] - xy, axis=1).min() < GUARD_PATH_M]
+
+    def _avoid_obstacle(self, snap: Snapshot, path: np.ndarray | None) -> None:
+        """Send the autopilot ego round a static obstacle in its lane that SUMO does not see.
+
+        Scenario obstacles are boxes only (SUMO's driver model never sees them), so where one lies in the
+        corridor of the ego's lane within AVOID_AHEAD_M and the corridor of a neighbouring lane is free,
+        ask SUMO to change to that lane (left first: cars park on the right), and keep asking until the
+        obstacle is behind the ego. Without a free lane the guard holds the ego, as before.
+        """
+        obs, ego, lane = snap.obstacles, snap.ego, snap.ego_lane
+        if not len(obs) or not lane or lane.startswith(":"):
+            if not len(obs):
+                self._avoid = None
+            return
+        edge, idx = lane.rsplit("_", 1)
+        if self._avoid is not None:
+            if self._avoid[0] == edge and self._obstacle_not_passed(ego, obs):
+                self.sim.vehicle.changeLane(EGO_ID, self._avoid[1], AVOID_HOLD_S)
+                return
+            self._avoid = None
+        ahead = max(AVOID_AHEAD_M, AVOID_MIN_AHEAD_M + max(ego.speed, 0.0) ** 2 / 8.0)  # [m]
+        if not obstacles_in_path(ego, obs, path, ahead).any():
+            return
+        for cand in (int(idx) + 1, int(idx) - 1):
+            beside = self._on_lane(ego, edge, cand)
+            if beside is not None and not obstacles_in_path(beside, obs, path, ahead).any():
+                self._avoid = (edge, cand)
+                self.sim.vehicle.changeLane(EGO_ID, cand, AVOID_HOLD_S)
+                return
+
+    def _obstacle_not_passed(self, ego: EgoState, obs: Boxes) -> bool:
+        """Some obstacle's front is not yet AVOID_PAST_M behind the ego's rear (along the ego's heading)."""
+        c, s = math.cos(ego.yaw), math.sin(ego.yaw)
+        along = (obs.xy[:, 0] - ego.x) * c + (obs.xy[:, 1] - ego.y) * s  # [N] [m]
+        lateral = np.abs(-(obs.xy[:, 0] - ego.x) * s + (obs.xy[:, 1] - ego.y) * c)  # [N] [m]
+        near = lateral < 0.5 * ego.width + 0.5 * obs.width + 3.5  # one lane width beyond touching
+        return bool((near & (along + 0.5 * obs.length > -0.5 * ego.length - AVOID_PAST_M)
+                     & (along < AVOID_AHEAD_M)).any())
+
+    def _on_lane(self, ego: EgoState, edge: str, index: int) -> EgoState | None:
+        """The ego moved sideways onto lane ``index`` of ``edge`` (its centreline's nearest point), None where
+        that lane does not exist or cars may not drive it."""
+        if not 0 <= index < self.sim.edge.getLaneNumber(edge):
+            return None
+        lane = f"{edge}_{index}"
+        allowed = self.sim.lane.getAllowed(lane)
+        if (allowed and "passenger" not in allowed) or "passenger" in self.sim.lane.getDisallowed(lane):
+            return None
+        shape = np.asarray(self.sim.lane.getShape(lane), dtype=np.float64)  # [K, 2]
+        if len(shape) < 2:
+            return None
+        seg = np.diff(shape, axis=0)  # [K-1, 2]
+        rel = np.array([ego.x, ego.y]) - shape[:-1]
+        u = np.clip((rel * seg).sum(1) / np.maximum((seg * seg).sum(1), 1e-9), 0.0, 1.0)  # [K-1]
+        foot = shape[:-1] + u[:, None] * seg  # [K-1, 2]
+        k = int(np.argmin(np.linalg.norm(foot - np.array([ego.x, ego.y]), axis=1)))
+        return EgoState(float(foot[k, 0]), float(foot[k, 1]), ego.yaw, ego.speed)
 
     def _may_touch_ego(self, ego: EgoState, r: dict[int, Any] | None) -> bool:
         """False when SUMO reports an ego collision with an actor too far away to touch the ego.
@@ -384,6 +475,16 @@ class World:
         x, y = centre_from_front(fx, fy, yaw, length)
         reach = 0.5 * (math.hypot(ego.length, ego.width) + math.hypot(length, width)) + SUMO_COLLISION_SLACK_M
         return math.hypot(x - ego.x, y - ego.y) <= reach
+
+    def _pedestrians(self, items: list[tuple[str, dict[int, Any]]]) -> Boxes:
+        """Pedestrian boxes; a scripted crosser (moved with moveToXY, so SUMO reports speed 0) gets the
+        scenario director's walking speed."""
+        boxes = self._boxes(items)
+        walking = self.director.walking_speeds() if self.director is not None else {}
+        if not walking or not any(pid in walking for pid in boxes.ids):
+            return boxes
+        speed = np.array([walking.get(pid, v) for pid, v in zip(boxes.ids, boxes.speed)], dtype=np.float64)
+        return Boxes(boxes.ids, boxes.xy, boxes.yaw, boxes.length, boxes.width, speed)
 
     def _obstacles(self, items: list[tuple[str, dict[int, Any]]]) -> Boxes:
         boxes = self._boxes(items)

@@ -30,9 +30,9 @@ def test_runner_that_passes_well_ahead_does_not_stop_it() -> None:
     assert not autopilot_hazard(EGO, Boxes.empty(), {"scn_runner_1"}, Boxes.empty(), runner)
 
 
-def test_background_cars_are_left_to_sumo() -> None:
-    car = boxes(("bg_v1",), [(30.0, -30.0)], [math.pi / 2], [12.0])
-    assert not autopilot_hazard(EGO, Boxes.empty(), set(), Boxes.empty(), car)
+def test_background_car_on_a_collision_course_stops_it_like_a_scripted_runner() -> None:
+    car = boxes(("bg_v1",), [(30.0, -30.0)], [math.pi / 2], [12.0])  # one rule per kind (issue 13)
+    assert autopilot_hazard(EGO, Boxes.empty(), set(), Boxes.empty(), car)
 
 
 def test_pedestrian_in_the_corridor_close_ahead_stops_it() -> None:
@@ -59,8 +59,8 @@ def _right_turn_path() -> np.ndarray:
 
 
 def test_turning_autopilot_ignores_a_pedestrian_standing_straight_ahead_beyond_the_corner() -> None:
-    # the pedestrian waits on the corner 12 m straight ahead, 3.4 m outside the route's right turn
-    ped = boxes(("bg_p1",), [(12.0, 2.5)], [0.0], [0.0], size=0.5)
+    # the pedestrian waits on the corner 12 m straight ahead, 3.1 m outside the route's right turn
+    ped = boxes(("bg_p1",), [(12.0, 2.2)], [0.0], [0.0], size=0.5)
     slow = EgoState(0.0, 0.0, 0.0, 3.0)
     assert autopilot_hazard(slow, ped, set(), Boxes.empty())  # a straight corridor would stop it
     assert not autopilot_hazard(slow, ped, set(), Boxes.empty(), path=_right_turn_path())
