@@ -55,6 +55,15 @@ def plan_gap_m(w: np.ndarray, w_ref: np.ndarray) -> float:
     return float(np.linalg.norm(d, axis=1).mean())
 
 
+def total_variance_from_sums(sum_x: object, sum_sq: float, n: int) -> float:
+    """Σ_d Var(x_d), the population variance summed over the entries of rows x, from running sums:
+    ``sum_x`` = Σ x (array-like of the row shape), ``sum_sq`` = Σ ||x||², ``n`` rows. NaN for n = 0, >= 0."""
+    if n == 0:
+        return math.nan
+    mean = np.asarray(sum_x, np.float64) / n
+    return max(float(sum_sq / n - np.square(mean).sum()), 0.0)
+
+
 def effective_rank_from_eigs(eig: np.ndarray) -> float:
     """exp(entropy of the normalised singular values) given the eigenvalues of the centred scatter/Gram matrix."""
     s = np.sqrt(np.clip(np.asarray(eig, np.float64), 0.0, None))  # singular values of the centred rows
@@ -211,10 +220,7 @@ class ImaginationTracker:
 
     def total_variance(self, k: int) -> float:
         """V_k = Σ_d Var(ẑ^(k)_d) over the scored calls' targets of segment k (0-based), NaN without calls."""
-        if self.n == 0:
-            return math.nan
-        mean = np.asarray(self.sum_t[k], np.float64) / self.n  # [L, C]
-        return max(float(self.sum_t2[k] / self.n - np.square(mean).sum()), 0.0)
+        return total_variance_from_sums(self.sum_t[k], float(self.sum_t2[k]), self.n)
 
     def erank_token(self) -> float:
         """Effective rank of the k = 1 targets' token rows [n·L, C] (exact, from the running scatter)."""

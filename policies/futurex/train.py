@@ -29,6 +29,7 @@ from policies.futurex.data import (
     unpack_bev,
     valid_frames,
 )
+from policies.futurex.imagination import total_variance_from_sums
 from policies.futurex.losses import LatentStats, futurex_loss, ltf_loss, pose_weight_tensor, traj_l1
 from policies.futurex.model import FutureX, FutureXConfig
 from policies.futurex.policy import load_checkpoint, save_checkpoint
@@ -225,8 +226,9 @@ class ImaginationError:
     def metrics(self) -> dict[str, float]:
         out: dict[str, float] = {}
         for k in range(len(self.sq_rollout)):
-            mean_t = self.sum_t[k] / max(self.n, 1)
-            total_var = self.sum_t2[k] / max(self.n, 1) - float(torch.as_tensor(mean_t).pow(2).sum())
+            sum_t = self.sum_t[k]
+            total_var = total_variance_from_sums(sum_t.numpy() if isinstance(sum_t, torch.Tensor) else sum_t,
+                                                 self.sum_t2[k], self.n)
             scale = max(total_var, 1e-9) * max(self.n, 1)
             out[f"val_nerr_rollout_k{k + 1}"] = self.sq_rollout[k] / scale
             out[f"val_nerr_copy_k{k + 1}"] = self.sq_copy[k] / scale

@@ -8,7 +8,12 @@ import numpy as np
 import pytest
 
 from harness.report.rows import IMAG_COLUMNS, diagnostic_columns
-from policies.futurex.imagination import ImaginationTracker, effective_rank_from_eigs, plan_gap_m
+from policies.futurex.imagination import (
+    ImaginationTracker,
+    effective_rank_from_eigs,
+    plan_gap_m,
+    total_variance_from_sums,
+)
 
 K, SEG_S, DT = 2, 2.0, 0.1  # segments, [s] per segment, [s] planning period
 L, C = 5, 4  # tokens, channels
@@ -161,3 +166,13 @@ def test_reset_forgets_the_route_and_the_summary_names_the_row_columns() -> None
     tr.reset()
     s = tr.summary()
     assert s["imag_calls"] == 0 and math.isnan(s["imag_nerr_rollout_k1"]) and not tr.pending
+
+
+def test_total_variance_from_running_sums_equals_the_population_variance() -> None:
+    rng = np.random.default_rng(3)
+    x = rng.normal(2.0, 0.5, size=(40, 3, 4))  # [N, L, C]
+    got = total_variance_from_sums(x.sum(0), float(np.square(x).sum()), len(x))
+    assert got == pytest.approx(float(x.reshape(40, -1).var(axis=0).sum()), rel=1e-10)
+    assert math.isnan(total_variance_from_sums(np.zeros((3, 4)), 0.0, 0))
+    same = np.full((7, 3), 0.1)  # identical rows: the variance is 0, never a negative round-off
+    assert 0.0 <= total_variance_from_sums(same.sum(0), float(np.square(same).sum()), 7) < 1e-12
