@@ -2,9 +2,10 @@
 
     python benchmarks/latency_sweep.py [--routes ci] [--seeds 0,1,2,3] [--workers 2] [--out results/latency]
                                        [--fixed-ms 50,100,200,400] [--auto-thinking-ms 100,200,400]
-                                       [--measured 10,30] [--report-only]
+                                       [--measured 10,30] [--futurex-weights PT] [--ltf-weights PT]
+                                       [--report-only]
 
-Every cell (LTF, FutureX Instant, All = thinking, Auto; default weights) runs the same suite and seeds under:
+Every cell (LTF, FutureX Instant, All = thinking, Auto; default weights unless --*-weights) runs the same suite and seeds under:
 
 - ``none``: the synchronous loop (the leaderboard's; thinking is free), the reference every row is paired with;
 - ``fixed:MS`` for every call. Anything below one tick (50 ms at 20 Hz) lands on the next tick, so ``fixed:50``
@@ -76,8 +77,11 @@ def run_all(args: argparse.Namespace) -> dict[tuple[str, str], list[RouteRow]]:
                 continue
             if not args.report_only and not _complete(out, args):
                 print(f"== {cell} ({policy}:{mode}) latency {s.latency} -> {out}", flush=True)
+                weights = args.futurex_weights if policy == "futurex" else args.ltf_weights
+                kwargs = (("weights", str(weights)),) if weights else ()
                 run_suite(RunRequest(routes=args.routes, policy=policy, mode=mode, seeds=args.seeds,
-                                     route_ids=args.route_ids, workers=args.workers, out=out, resume=True, latency=s.latency, quiet=True))
+                                     route_ids=args.route_ids, workers=args.workers, out=out, resume=True,
+                                     latency=s.latency, quiet=True, policy_kwargs=kwargs))
             if (out / "routes.csv").is_file():
                 rows[(cell, s.latency)] = [r for r in read_route_rows(out / "routes.csv") if r.seed in args.seeds]
     return rows
@@ -204,6 +208,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     p.add_argument("--measured", type=_floats, default=[10.0, 30.0])
     p.add_argument("--skip", type=lambda s: {x for x in s.split(",") if x}, default=set(),
                    help="CELL/SETTING directories not to run now, e.g. Auto/fixed-200 (the report uses what exists)")
+    p.add_argument("--futurex-weights", type=Path, default=None,
+                   help="FutureX checkpoint for Instant / All / Auto (default: the policy's default weights)")
+    p.add_argument("--ltf-weights", type=Path, default=None, help="ltf checkpoint (default: the policy's default)")
     p.add_argument("--report-only", action="store_true", help="only rebuild the report from OUT")
     args = p.parse_args(argv)
     rows = run_all(args)
