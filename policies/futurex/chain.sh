@@ -4,7 +4,8 @@
 #
 #   nohup bash policies/futurex/chain.sh > logs/chain.log 2>&1 &
 #
-# It is resumable: a finished step leaves logs/chain/<step>.done and is skipped; a training step interrupted
+# It is resumable: a finished step leaves results/training/chain/<step>.done (committed with its products, so a
+# fresh clone continues where the last machine stopped) and is skipped; a training step interrupted
 # mid-way continues after its last finished epoch (`futurex-sumo train --resume`, bit-identical to an unbroken
 # run on the same machine); a collection writes into <dir>.partial and is renamed only when complete, so an
 # interrupted one starts over. Every round's episodes stay under datasets/ (committed, with a SHA256SUMS
@@ -17,18 +18,19 @@ cd "$(dirname "$0")/../.."
 fx=.venv/bin/futurex-sumo
 cfg=policies/futurex/configs
 weights=policies/futurex/weights
-mkdir -p logs/chain datasets
+done_dir=results/training/chain  # committed: which steps are finished
+mkdir -p logs/chain "$done_dir" datasets
 
 wanted() { [ -z "${CHAIN_STEPS:-}" ] || [[ ",${CHAIN_STEPS}," == *",$1,"* ]]; }
 
 step() {  # step NAME COMMAND...: run COMMAND once, then mark NAME done
   local name=$1
   shift
-  if [ -e "logs/chain/$name.done" ]; then echo "chain: $name done already"; return 0; fi
+  if [ -e "$done_dir/$name.done" ]; then echo "chain: $name done already"; return 0; fi
   if ! wanted "$name"; then echo "chain: $name not in CHAIN_STEPS, stopping here"; exit 0; fi
   echo "chain: $name started $(date -u +%FT%TZ)"
   "$@"
-  date -u +%FT%TZ > "logs/chain/$name.done"
+  date -u +%FT%TZ > "$done_dir/$name.done"
   echo "chain: $name finished $(date -u +%FT%TZ)"
 }
 
