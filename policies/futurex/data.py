@@ -21,6 +21,7 @@ from __future__ import annotations
 import hashlib
 import json
 import math
+import os
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, replace
 from pathlib import Path
@@ -281,9 +282,13 @@ def cache_file(root: Path, key: str) -> Path:
 
 
 def save_cache(path: Path, data: DatasetArrays, key: str) -> None:
-    """Write ``data`` (with its augmented copy) and its key to ``path`` atomically (.npz, no pickle)."""
+    """Write ``data`` (with its augmented copy) and its key to ``path`` atomically (.npz, no pickle).
+
+    The temporary file is this process's own: the training chain runs FutureX and ltf side by side on one data
+    root, and both render and save the same cache (with one shared temporary name, one rename pulled the file
+    from under the other's writes)."""
     assert data.aug is not None and data.labels_aug is not None and data.label_ok is not None
-    tmp = path.with_name(path.name + ".tmp.npz")
+    tmp = path.with_name(f"{path.name}.{os.getpid()}.tmp.npz")
     np.savez(tmp, bev=data.clean.bev, speed=data.clean.speed, tp=data.clean.target_point, cmd=data.clean.command,
              bev_a=data.aug.bev, tp_a=data.aug.target_point, lab=data.labels_clean, lab_a=data.labels_aug,
              valid=data.valid, episode=data.episode, route_key=np.array(data.route_key), channels=data.channels,
