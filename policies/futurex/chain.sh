@@ -45,13 +45,15 @@ collect_to() {  # collect_to DIR ARGS...: collect into DIR.partial, write its ma
   mv "$out.partial" "$out"
 }
 
-train_all() {  # train_all CONFIG...: train the configs side by side (one thread each), each resumable
+train_all() {  # train_all CONFIG...: train the configs side by side (one thread each), each resumable;
+  #               a config whose weights are already shipped (committed) is not trained again
   local pids=() c
   for c in "$@"; do
+    if [ -e "$weights/$(basename "$c" .yaml).pt" ]; then echo "chain: $weights/$(basename "$c" .yaml).pt exists, not retrained"; continue; fi
     "$fx" train --config "$c" --resume > "logs/chain/$(basename "$c" .yaml).log" 2>&1 &
     pids+=($!)
   done
-  for p in "${pids[@]}"; do wait "$p"; done
+  for p in "${pids[@]+"${pids[@]}"}"; do wait "$p"; done
 }
 
 # 1. expert episodes: the autopilot on every bundled train_*.yaml suite, seeds 0-2
