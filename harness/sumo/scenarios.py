@@ -150,7 +150,10 @@ class ScenarioDirector:
         if not edges:
             return ""
         self.sim.route.add(f"r_{vid}", edges)
-        self.sim.vehicle.add(vid, f"r_{vid}", typeID="bg_car", departSpeed=f"{max(speed, 0.0):.2f}")
+        # never above the first edge's limit: SUMO refuses a departure speed above limit x speed factor (1.0 for
+        # scenario cars), and a learned ego may drive faster than the limit (town05_like_02: "Simulation crashed")
+        limit = max(self.sim.lane.getMaxSpeed(f"{edges[0]}_{i}") for i in range(self.sim.edge.getLaneNumber(edges[0])))
+        self.sim.vehicle.add(vid, f"r_{vid}", typeID="bg_car", departSpeed=f"{min(max(speed, 0.0), limit):.2f}")
         fx, fy = front_from_centre(x, y, yaw, 4.5)
         self.sim.vehicle.moveToXY(vid, "", -1, fx, fy, sumo_angle_from_yaw(yaw), keepRoute=1)
         self.sim.vehicle.setSpeed(vid, max(speed, 0.0))
