@@ -97,13 +97,18 @@ def polyline_headings(points: np.ndarray) -> np.ndarray:
     return np.arctan2(d[:, 1], d[:, 0])
 
 
-def point_segment_distance(p: np.ndarray, polyline: np.ndarray) -> float:
-    """Euclidean distance from a point [2] to a polyline [P, 2] [m]."""
+def nearest_point_on_polyline(p: np.ndarray, polyline: np.ndarray) -> np.ndarray:
+    """The point float [2] of a polyline [P, 2] nearest to a point [2] [m] (its first point when P = 1)."""
     a = polyline[:-1]  # [S, 2]
     b = polyline[1:]  # [S, 2]
     if len(a) == 0:
-        return float(np.linalg.norm(polyline[0] - p))
+        return np.asarray(polyline[0], dtype=np.float64)
     ab = b - a
     t = np.clip(np.einsum("sd,sd->s", p - a, ab) / np.maximum(np.einsum("sd,sd->s", ab, ab), 1e-12), 0, 1)
-    proj = a + t[:, None] * ab
-    return float(np.min(np.linalg.norm(proj - p, axis=1)))
+    proj = a + t[:, None] * ab  # [S, 2] the foot on each segment
+    return proj[int(np.argmin(np.linalg.norm(proj - p, axis=1)))]
+
+
+def point_segment_distance(p: np.ndarray, polyline: np.ndarray) -> float:
+    """Euclidean distance from a point [2] to a polyline [P, 2] [m]."""
+    return float(np.linalg.norm(nearest_point_on_polyline(p, polyline) - p))

@@ -18,7 +18,8 @@ from typing import Any
 
 import numpy as np
 
-from harness.records import Boxes, EgoState, LinkAhead, Snapshot
+from harness.geometry import nearest_point_on_polyline, world_to_ego
+from harness.records import EGO_LENGTH_M, Boxes, EgoState, LinkAhead, Snapshot
 from harness.route import Route
 from harness.sense.observation import RouteTracker
 from harness.suite import ScenarioSpec
@@ -38,7 +39,7 @@ GUARD_PATH_M = 60  # [m] route ahead the autopilot's guard watches: 4 s at up to
 #                    22.2 m/s ring) its predicted course stops at the path's end
 EGO_AUTOPILOT_DECEL = 6.0  # [m/s^2] comfortable-hard braking of the autopilot ego
 AVOID_AHEAD_M = 45.0  # [m] an obstacle in the autopilot ego's lane this far ahead of its centre: change lanes
-AVOID_MIN_AHEAD_M = 2.45 + OBSTACLE_MARGIN_M  # [m] ... (at least the guard's standstill reach, so a held ego too)
+AVOID_MIN_AHEAD_M = 0.5 * EGO_LENGTH_M + OBSTACLE_MARGIN_M  # [m] ... (at least the guard's standstill reach, so a held ego too)
 AVOID_HOLD_S = 1.0  # [s] each lane-change request keeps the lane this long (renewed every tick until past it)
 AVOID_PAST_M = 3.0  # [m] the request ends once the obstacle's front is this far behind the ego's rear
 CROSSING_EDGE = re.compile(r"^:.+_c\d+$")  # netconvert's id of a pedestrian crossing (an internal edge)
@@ -430,9 +431,8 @@ class World:
 
     def _obstacle_not_passed(self, ego: EgoState, obs: Boxes) -> bool:
         """Some obstacle's front is not yet AVOID_PAST_M behind the ego's rear (along the ego's heading)."""
-        c, s = math.cos(ego.yaw), math.sin(ego.yaw)
-        along = (obs.xy[:, 0] - ego.x) * c + (obs.xy[:, 1] - ego.y) * s  # [N] [m]
-        lateral = np.abs(-(obs.xy[:, 0] - ego.x) * s + (obs.xy[:, 1] - ego.y) * c)  # [N] [m]
+        rel = world_to_ego(obs.xy, ego.x, ego.y, ego.yaw)  # [N, 2] [m]
+        along, lateral = rel[:, 0], np.abs(rel[:, 1])  # [N] each
         near = lateral < 0.5 * ego.width + 0.5 * obs.width + 3.5  # one lane width beyond touching
         return bool((near & (along + 0.5 * obs.length > -0.5 * ego.length - AVOID_PAST_M)
                      & (along < AVOID_AHEAD_M)).any())
@@ -449,12 +449,8 @@ class World:
         shape = np.asarray(self.sim.lane.getShape(lane), dtype=np.float64)  # [K, 2]
         if len(shape) < 2:
             return None
-        seg = np.diff(shape, axis=0)  # [K-1, 2]
-        rel = np.array([ego.x, ego.y]) - shape[:-1]
-        u = np.clip((rel * seg).sum(1) / np.maximum((seg * seg).sum(1), 1e-9), 0.0, 1.0)  # [K-1]
-        foot = shape[:-1] + u[:, None] * seg  # [K-1, 2]
-        k = int(np.argmin(np.linalg.norm(foot - np.array([ego.x, ego.y]), axis=1)))
-        return EgoState(float(foot[k, 0]), float(foot[k, 1]), ego.yaw, ego.speed)
+        foot = nearest_point_on_polyline(np.array([ego.x, ego.y]), shape)  # [2]
+        return EgoState(float(foot[0]), float(foot[1]), ego.yaw, ego.speed)
 
     def _may_touch_ego(self, ego: EgoState, r: dict[int, Any] | None) -> bool:
         """False when SUMO reports an ego collision with an actor too far away to touch the ego.

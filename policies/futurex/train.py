@@ -226,9 +226,7 @@ class ImaginationError:
     def metrics(self) -> dict[str, float]:
         out: dict[str, float] = {}
         for k in range(len(self.sq_rollout)):
-            sum_t = self.sum_t[k]
-            total_var = total_variance_from_sums(sum_t.numpy() if isinstance(sum_t, torch.Tensor) else sum_t,
-                                                 self.sum_t2[k], self.n)
+            total_var = total_variance_from_sums(self.sum_t[k], self.sum_t2[k], self.n)  # np.asarray reads the tensor
             scale = max(total_var, 1e-9) * max(self.n, 1)
             out[f"val_nerr_rollout_k{k + 1}"] = self.sq_rollout[k] / scale
             out[f"val_nerr_copy_k{k + 1}"] = self.sq_copy[k] / scale
