@@ -75,6 +75,8 @@ def collect(suites: list[str], seeds: list[int], out: Path, workers: int, every:
                 jobs.append(RouteJob(str(resolve_suite_path(name)), spec.id, seed, policy, mode, "longest6",
                                      policy_kwargs=kwargs, collect_dir=str(out / suite.name), collect_every=every,
                                      handover=handover))
+    for stale in out.glob("*/*.tmp.npz"):  # an interrupted collection's half-written episode: written again below
+        stale.unlink()
     todo = [j for j in jobs if not (Path(j.collect_dir) / f"{j.route_id}_seed{j.seed}.npz").is_file()]
     from tqdm import tqdm
 

@@ -7,8 +7,9 @@
 # It is resumable: a finished step leaves results/training/chain/<step>.done (committed with its products, so a
 # fresh clone continues where the last machine stopped) and is skipped; a training step interrupted
 # mid-way continues after its last finished epoch (`futurex-sumo train --resume`, bit-identical to an unbroken
-# run on the same machine); a collection writes into <dir>.partial and is renamed only when complete, so an
-# interrupted one starts over. Every round's episodes stay under datasets/ (committed, with a SHA256SUMS
+# run on the same machine); a collection writes into <dir>.partial and is renamed only when complete; an
+# interrupted one continues with the episodes it has not written yet (each episode's .npz is written
+# atomically; commit <dir>.partial at a session's end and a fresh clone continues it too). Every round's episodes stay under datasets/ (committed, with a SHA256SUMS
 # manifest; the rendered training caches beside them are not), so later work on a fresh machine needs no
 # re-collection. Weights land in policies/futurex/weights/<name>.pt, curves and losses in results/training/.
 #
@@ -37,10 +38,13 @@ step() {  # step NAME COMMAND...: run COMMAND once, then mark NAME done
 collect_to() {  # collect_to DIR ARGS...: collect into DIR.partial, write its manifest, then rename to DIR
   local out=$1
   shift
-  rm -rf "$out.partial"
+  mkdir -p "$out.partial"
+  echo "started: $(date -u +%FT%TZ) at commit $(git rev-parse HEAD)" >> "$out.partial/STARTS"
   "$fx" collect --out "$out.partial" --quiet "$@"
   (cd "$out.partial" && find . -name '*.npz' ! -name 'dataset_*' -print0 | sort -z | xargs -0 sha256sum > SHA256SUMS)
-  { echo "command: futurex-sumo collect --out $out $*"; echo "commit: $(git rev-parse HEAD)"; } > "$out.partial/MANIFEST"
+  { echo "command: futurex-sumo collect --out $out $*"; echo "commit: $(git rev-parse HEAD)"; cat "$out.partial/STARTS"; } \
+    > "$out.partial/MANIFEST"
+  rm "$out.partial/STARTS"
   rm -rf "$out"
   mv "$out.partial" "$out"
 }

@@ -90,3 +90,18 @@ def test_collect_rejects_a_bad_learner_window_naming_it(learner_s: str, capsys: 
     args = build_parser().parse_args(["collect", "--learner", "futurex", "--learner-s", learner_s])
     assert collect_command(args) == 2
     assert f"--learner-s {learner_s!r}" in capsys.readouterr().err
+
+
+def test_collect_resumes_skipping_written_episodes_and_dropping_half_written_ones(tmp_path: Path) -> None:
+    from harness.commands.collect import collect
+    from harness.suite import load_suite
+
+    suite = load_suite("ci")
+    for spec in suite.routes:  # every episode of seed 0 already written: nothing is left to run
+        (tmp_path / suite.name).mkdir(exist_ok=True)
+        (tmp_path / suite.name / f"{spec.id}_seed0.npz").write_bytes(b"done")
+    stale = tmp_path / suite.name / f"{suite.routes[0].id}_seed1.npz.tmp.npz"
+    stale.write_bytes(b"half")
+    files = collect(["ci"], [0], tmp_path, workers=1, every=10, quiet=True)
+    assert not stale.exists()
+    assert [f.name for f in files] == sorted(f"{s.id}_seed0.npz" for s in suite.routes)
