@@ -23,6 +23,7 @@ from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
+import cv2
 import numpy as np
 import torch
 
@@ -216,12 +217,21 @@ class _TorchPolicy:
 
     def _forward(self, obs: Observation, mode: str) -> Any:
         check_observation(obs, self.bev_spec, str(manifest_path(self.weights)))
-        bev = torch.tensor(obs.bev, dtype=torch.uint8)[None]  # [1, C, H, W]
+        bev = channels_last_bev(obs.bev)  # uint8 [1, C, H, W]
         speed = torch.tensor([float(obs.speed)], dtype=torch.float32)  # [1]
         tp = torch.tensor(np.asarray(obs.target_point, dtype=np.float32).reshape(1, 2))  # [1, 2]
         cmd = torch.tensor([int(obs.command)], dtype=torch.long)  # [1]
         with torch.inference_mode():
             return self.model(bev, speed, tp, cmd, mode)
+
+
+def channels_last_bev(bev: np.ndarray) -> torch.Tensor:
+    """uint8 BEV [C, H, W] -> uint8 tensor [1, C, H, W] in channels-last memory, the layout the encoder's convs
+    run in (``SceneEncoder.forward``). OpenCV's channel merge interleaves the planes about twice as fast at batch 1
+    as torch's uint8 permute; same values, same layout, so the same plans to the last bit."""
+    c, h, w = bev.shape
+    hwc = cv2.merge(list(bev)).reshape(h, w, c)  # [H, W, C] (merge returns [H, W] for one channel)
+    return torch.from_numpy(hwc)[None].permute(0, 3, 1, 2)  # strides (H·W·C, 1, W·C, C), as .contiguous(channels_last)
 
 
 class FutureXPolicy(_TorchPolicy):

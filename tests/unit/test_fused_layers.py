@@ -1,5 +1,6 @@
 """The fused inference forwards equal nn.Transformer*'s own, so shipped checkpoints drive the same."""
 
+import numpy as np
 import pytest
 import torch
 from torch import nn
@@ -68,3 +69,21 @@ def test_eval_forward_equals_train_forward_of_futurex() -> None:
     torch.testing.assert_close(out.w, ref.w, atol=1e-5, rtol=1e-4)
     assert out.w_ref is not None and ref.w_ref is not None
     torch.testing.assert_close(out.w_ref, ref.w_ref, atol=1e-5, rtol=1e-4)
+
+
+def test_channels_last_bev_gives_the_encoders_layout_and_the_same_plans_to_the_last_bit() -> None:
+    from policies.futurex.policy import channels_last_bev
+
+    g = torch.Generator().manual_seed(3)
+    bev = ((torch.rand(14, 128, 128, generator=g) > 0.9).to(torch.uint8) * 255).numpy()  # [C, H, W]
+    fast = channels_last_bev(bev)
+    plain = torch.tensor(bev)[None].contiguous(memory_format=torch.channels_last)
+    assert torch.equal(fast, plain) and fast.stride() == plain.stride()
+    for cfg in (FutureXConfig(), FutureXConfig(stem_kernel=4, stem_stride=4, enc_widths=(32, 64))):
+        model = FutureX(cfg).eval()
+        args = (torch.tensor([5.0]), torch.tensor([[20.0, 1.0]]), torch.tensor([0]))
+        with torch.inference_mode():
+            a = model(torch.tensor(bev)[None], *args, mode="thinking")
+            b = model(fast, *args, mode="thinking")
+        assert torch.equal(a.waypoints, b.waypoints) and torch.equal(a.z0, b.z0)
+    assert channels_last_bev(np.full((1, 4, 5), 7, np.uint8)).shape == (1, 1, 4, 5)  # one channel too
