@@ -42,6 +42,10 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--ticks-only", action="store_true", help="only the harness tick components")
     p.add_argument("--loop-routes", default="ci", help="suite of the closed-loop real-time-factor runs")
     p.add_argument("--loop-route-id", default="ci_00")
+    p.add_argument("--futurex-weights", type=Path, default=None, metavar="PT",
+                   help="FutureX K = 2 checkpoint to time (planner and closed loop) instead of the default weights")
+    p.add_argument("--ltf-weights", type=Path, default=None, metavar="PT",
+                   help="ltf checkpoint for the closed-loop run instead of the default weights")
 
 
 DEFAULT_SUITE = "town05_like"
@@ -137,20 +141,27 @@ def bench_ipc(calls: int) -> np.ndarray:
     return ts - compute
 
 
-def bench_closed_loop(routes: str, route_id: str) -> list[dict[str, object]]:
-    """Real-time factor (sim s per wall s, one worker) of each policy on one route, planner in its own process."""
+def bench_closed_loop(routes: str, route_id: str, futurex_weights: Path | None = None,
+                      ltf_weights: Path | None = None) -> list[dict[str, object]]:
+    """Real-time factor (sim s per wall s) of each policy on one route, the policy in the simulation's process
+    (one core: the "per core" figure; ``run`` adds the planner process's round trip, planner_ipc_round_trip);
+    FutureX and ltf on the given checkpoints, else their default weights."""
     from harness.run.jobs import RouteJob, execute_job
     from harness.suite import resolve_suite_path
     from policies.futurex.policy import default_weights
 
-    cases = [("autopilot", "auto")]
-    if default_weights("ltf").is_file():
-        cases.append(("ltf", "instant"))
-    if default_weights("futurex", 2).is_file():
-        cases += [("futurex", "instant"), ("futurex", "thinking"), ("futurex", "auto")]
+    fx = futurex_weights or default_weights("futurex", 2)
+    ltf = ltf_weights or default_weights("ltf")
+    cases: list[tuple[str, str, tuple[tuple[str, str], ...]]] = [("autopilot", "auto", ())]
+    if ltf.is_file():
+        cases.append(("ltf", "instant", (("weights", str(ltf)),) if ltf_weights else ()))
+    if fx.is_file():
+        kw = (("weights", str(fx)),) if futurex_weights else ()
+        cases += [("futurex", mode, kw) for mode in ("instant", "thinking", "auto")]
     rows: list[dict[str, object]] = []
-    for policy, mode in cases:
-        res = execute_job(RouteJob(str(resolve_suite_path(routes)), route_id, 0, policy, mode, "longest6"))
+    for policy, mode, kwargs in cases:
+        res = execute_job(RouteJob(str(resolve_suite_path(routes)), route_id, 0, policy, mode, "longest6",
+                                   policy_kwargs=kwargs))
         r = res.row
         rows.append({"policy": policy, "mode": mode, "status": r.status, "sim_s": round(r.sim_time_s, 1),
                      "wall_s": round(r.wall_time_s, 2), "realtime_factor": round(r.realtime_factor, 1),
@@ -198,7 +209,8 @@ def main(args: argparse.Namespace) -> int:
     if not args.ticks_only:
         from policies.futurex.latency import forward_latency_ms  # torch, only for this part
 
-        rows += [_stats_row(k, v) for k, v in forward_latency_ms(args.calls).items()]
+        fx = {2: args.futurex_weights} if args.futurex_weights else None
+        rows += [_stats_row(k, v) for k, v in forward_latency_ms(args.calls, fx).items()]
         rows.append(_stats_row("planner_ipc_round_trip", bench_ipc(args.calls)))
     print(f"{'component':<24} {'median ms':>10} {'p95 ms':>8}")
     for r in rows:
@@ -215,8 +227,8 @@ def main(args: argparse.Namespace) -> int:
             t = bench_ticks(routes, max(args.ticks // 4, 200), n, int(0.6 * n))["tick_total"]
             scaling.append({"vehicles": n, "pedestrians": int(0.6 * n), "tick_median_ms": round(float(np.median(t)), 4)})
             print(f"{n:>8} {int(0.6 * n):>11} {float(np.median(t)):>15.3f}")
-        loop = bench_closed_loop(args.loop_routes, args.loop_route_id)
-        print(f"closed loop on {args.loop_routes}/{args.loop_route_id} (one worker, planner in its own process):")
+        loop = bench_closed_loop(args.loop_routes, args.loop_route_id, args.futurex_weights, args.ltf_weights)
+        print(f"closed loop on {args.loop_routes}/{args.loop_route_id} (one core, the policy in the simulation's process):")
         print(f"{'policy':<10} {'mode':<9} {'RTF':>6} {'planner ms':>10} {'think %':>8}  status")
         for r in loop:
             think = float(r["think_ratio"])  # type: ignore[arg-type]

@@ -398,3 +398,15 @@ def test_default_stem_is_the_shipped_5x5_stride_2_layer() -> None:
 def test_bad_stem_config_is_refused(kw: dict[str, object]) -> None:
     with pytest.raises(ValueError, match="stem|grid"):
         FutureXConfig(**kw)  # type: ignore[arg-type]
+
+
+def test_bench_times_the_checkpoints_architecture_and_refuses_a_wrong_k(tmp_path: Path) -> None:
+    from policies.futurex.latency import _model
+    from policies.futurex.policy import WEIGHTS_DIR
+
+    k2 = WEIGHTS_DIR / "futurex_k2.pt"  # shipped, the 5 x 5 / 2 stem
+    assert _model(2, k2).cfg.stem_stride == 2
+    with pytest.raises(ValueError, match="K = 2, timed as K = 4"):
+        _model(4, k2)
+    with pytest.raises(FileNotFoundError, match="nope.pt"):
+        _model(2, tmp_path / "nope.pt")
