@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import sys
 from pathlib import Path
 
 NAME = "train"
@@ -25,6 +26,16 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
 
 
 def main(args: argparse.Namespace) -> int:
-    from policies.futurex.train import train_command  # torch: imported only for this command
+    from policies.futurex.train import config_from_args, train  # torch: imported only for this command
 
-    return train_command(args)
+    cfg = config_from_args(args)
+    if cfg.stage == "world":  # f and π frozen: W, E_traj, S, G on the frozen encoder's latents (minutes)
+        from policies.futurex.world_stage import train_world
+
+        if args.resume:
+            print(f"{cfg.name}: the world stage is not resumable; it starts again", file=sys.stderr)
+        path = train_world(cfg)
+    else:
+        path = train(cfg, resume=bool(args.resume))
+    print(f"shipped {path}")
+    return 0

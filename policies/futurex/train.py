@@ -70,6 +70,8 @@ class TrainConfig:
     #                         drove the real future; S still reads the rollout on w, so w_gt never reaches S)
     decouple_refine: bool = False  # e_ref (and β's term) score w.detach() + offsets: π learns from e_init only
     pose_weights: tuple[float, ...] = ()  # per-pose weights [T] of every trajectory L1, scaled to mean 1 (() = alike)
+    stage: str = "joint"  # "joint": every module together (this file) | "world": f and π frozen from init_weights,
+    #                       W, E_traj, S, G on the frozen encoder's own latents (policies/futurex/world_stage.py)
 
     def __post_init__(self) -> None:
         if self.kind not in ("futurex", "ltf"):
@@ -82,7 +84,8 @@ class TrainConfig:
         if self.batch_size < 1 or self.epochs < 1:
             raise ValueError("train config fields 'batch_size' and 'epochs' must be >= 1")
         object.__setattr__(self, "pose_weights", tuple(float(x) for x in self.pose_weights))
-        choices = {"latent_loss": ("l1", "nmse"), "target_encoder": ("online", "ema"), "latent_plan": ("w", "w_gt")}
+        choices = {"latent_loss": ("l1", "nmse"), "target_encoder": ("online", "ema"), "latent_plan": ("w", "w_gt"),
+                   "stage": ("joint", "world")}
         for key, allowed in choices.items():
             if getattr(self, key) not in allowed:
                 raise ValueError(f"train config field {key!r} must be one of {allowed}, got {getattr(self, key)!r}")
@@ -193,6 +196,10 @@ class Batcher:
                 torch.from_numpy(tp.astype(np.float32)).to(self.device),
                 torch.from_numpy(d.clean.command[idx].astype(np.int64)).to(self.device))
 
+    def clean_inputs(self, idx: np.ndarray) -> tuple[torch.Tensor, ...]:
+        """The model inputs (bev, speed, target point, command) of frames ``idx``, unaugmented."""
+        return self._inputs(idx, None)
+
     def batch(self, idx: np.ndarray, aug: np.ndarray | None) -> dict[str, Any]:
         d = self.d
         assert d.labels_aug is not None
@@ -274,7 +281,7 @@ def _val_metrics(model: FutureX, batcher: Batcher, idx: np.ndarray, cfg: TrainCo
     return {k: v / max(n, 1) for k, v in sums.items()} | (imagination.metrics() if imagination is not None else {})
 
 
-def _plot(csv_path: Path, png_path: Path) -> None:
+def plot_curves(csv_path: Path, png_path: Path) -> None:
     import matplotlib
 
     matplotlib.use("Agg")
@@ -479,7 +486,7 @@ def train(cfg: TrainConfig, resume: bool = False) -> Path:
             w = csv.DictWriter(f, fieldnames=list(rows[-1]))
             w.writeheader()
             w.writerows(rows)
-        _plot(csv_path, png_path)
+        plot_curves(csv_path, png_path)
         manifest = {"training_data": {"root": cfg.data_root, "extra_roots": list(cfg.extra_data_roots),
                                       "init_weights": cfg.init_weights, "episodes": len(data.route_key),
                                       "train_samples": int(len(train_idx)), "val_samples": int(len(val_idx))},
@@ -509,7 +516,8 @@ def ship_best(cfg: TrainConfig, rows: list[dict[str, float]]) -> Path:
     return shipped
 
 
-def train_command(args: Any) -> int:
+def config_from_args(args: Any) -> TrainConfig:
+    """The train config of ``futurex-sumo train``'s arguments (the YAML, then the flags given)."""
     overrides: dict[str, Any] = {}
     for key in ("kind", "name", "epochs", "max_minutes", "data_root", "device", "seed"):
         v = getattr(args, key, None)
@@ -518,6 +526,4 @@ def train_command(args: Any) -> int:
     cfg = load_train_config(args.config, overrides)
     if getattr(args, "k", None):
         cfg = dataclasses.replace(cfg, model=cfg.model | {"segments": int(args.k)})
-    path = train(cfg, resume=bool(getattr(args, "resume", False)))
-    print(f"shipped {path}")
-    return 0
+    return cfg

@@ -1,0 +1,255 @@
+"""FutureX's world stage: f and π frozen, W, E_traj, S and G trained on the deployed encoder's own latents.
+
+Why (issue 13, item 2; ``docs/research/world_model_diagnosis.md``). The joint stage (``train.py``) trains W
+against the latents of an EMA copy of the encoder, while the policy that drives has only the online encoder:
+the online z⁰ and its own future encodings are what a thinking call meets in closed loop. Measured on
+futurex2_k2's behaviour cloning (``benchmarks/imagination_error.py``, the model's own encoder on both sides,
+1986 frames), its rollout was 51 % *worse* than copying z⁰ at +2 s (nerr 0.260 vs 0.172) and 40 % worse at
++4 s, worst where the ego stands (0.134 vs 0.017): W had learnt the EMA encoder's space, which lags the online
+one. Freezing the encoder removes the gap by construction: the targets are the deployed encoder's encodings.
+
+What this stage does, from ``init_weights`` (a joint-stage FutureX checkpoint):
+
+1. Encodes every frame of the data once with the frozen encoder (eval mode, as a planning call does):
+   Z [N, L, C], and π's plan w = π(z⁰) [N, T, 3]. The BEV never goes through the CNN again, so an epoch costs
+   seconds, not minutes. Frames are the clean ones (no shift augmentation: f and π are not trained here).
+2. Trains, per batch of valid frames i with targets ẑ^(k) = Z[i + k·N]:
+   - L_lat = (1/K) Σ_k ||W-rollout on w_gt − ẑ^(k)||² / V_k (``latent_nmse``; V_k the training targets' exact
+     total variance): W learns the future the expert's motion produced (``latent_plan: w_gt`` of the joint
+     stage); the rollout on π's own plan w, which a thinking call makes, is what validation scores;
+   - S reads the rollout on w **detached**, so W is trained by L_lat alone (in the joint stage S's trajectory
+     gradient into W was 7-35x L_lat's: W served S as an extra feature layer, not as a predictor);
+     e_ref = L1(w + S(z⁰, rollout on w; w), w_gt), L_traj = mean(g·e_ref) + β·mean(e_ref) (β =
+     ``refine_all_weight``; π is frozen, so this is the decoupled form), g = 1[r > α];
+   - L_auto = BCE(G(z⁰), g), G on the frozen z⁰.
+3. Validates on the held-out routes of the joint stage's split (same seed, same routes) and ships the epoch
+   with the lowest val_l1_wref, as the joint stage does (``train.ship_best``).
+
+Not resumable: an interrupted stage starts again (it takes minutes); ``--resume`` is accepted and ignored.
+"""
+
+from __future__ import annotations
+
+import csv
+import dataclasses
+import sys
+import time
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import torch
+
+from policies.futurex.data import DatasetArrays, split_by_route, thin_standing
+from policies.futurex.losses import auto_loss, improvement_ratio, latent_nmse, pose_weight_tensor, traj_l1
+from policies.futurex.model import THINK_THRESHOLD, FutureX
+from policies.futurex.policy import load_checkpoint, save_checkpoint
+from policies.futurex.train import Batcher, TrainConfig, cached_arrays, plot_curves, ship_best
+
+TRAINED = ("traj_encoder", "world", "summarizer", "switch")  # the modules this stage trains; f and π stay frozen
+
+
+@dataclasses.dataclass
+class FrozenLatents:
+    """The frozen encoder's latents of every frame and π's plans on them (float32, CPU)."""
+
+    z: torch.Tensor  # [N, L, C] f(x_i), clean frames
+    w: torch.Tensor  # [N, T, 3] π(z_i)
+    w_gt: torch.Tensor  # [N, T, 3] the expert's future, clean ego frame
+
+
+@torch.no_grad()
+def encode_frames(model: FutureX, data: DatasetArrays, batch_size: int = 128, quiet: bool = False) -> FrozenLatents:
+    """Z and π's plans for all N frames (eval mode: the planner's own forward)."""
+    from tqdm import tqdm
+
+    model.eval()
+    n = len(data.valid)
+    cfg = model.cfg
+    z = torch.empty((n, cfg.grid * cfg.grid + 1, cfg.token_dim))  # [N, L, C]
+    w = torch.empty((n, cfg.horizon, 3))  # [N, T, 3]
+    batcher = Batcher(data, cfg.seg_len, cfg.segments, torch.device("cpu"))
+    for a in tqdm(range(0, n, batch_size), desc="encode frames", unit="batch", file=sys.stderr, disable=quiet,
+                  mininterval=5):
+        idx = np.arange(a, min(a + batch_size, n))
+        zb = model.encode(*batcher.clean_inputs(idx))  # [B, L, C]
+        z[idx] = zb
+        w[idx] = model.policy(zb)
+    return FrozenLatents(z, w, torch.from_numpy(np.asarray(data.labels_clean, np.float32)))
+
+
+def trainable_parameters(model: FutureX) -> list[torch.nn.Parameter]:
+    """Freeze f and π; the parameters of W, E_traj, S and G (``TRAINED``), which stay trainable."""
+    model.requires_grad_(False)
+    params = [p for name in TRAINED for p in getattr(model, name).parameters()]
+    for p in params:
+        p.requires_grad_(True)
+    return params
+
+
+def target_variances(lat: FrozenLatents, idx: np.ndarray, seg_len: int, segments: int) -> list[float]:
+    """V_k = Σ_d Var(ẑ^(k)_d) over the frames idx (population), k = 1..K."""
+    out = []
+    for k in range(segments):
+        t = lat.z[idx + (k + 1) * seg_len].double().flatten(1)  # [n, L·C]
+        out.append(float(t.var(dim=0, unbiased=False).sum()))
+    return out
+
+
+class WorldObjective:
+    """One batch's loss of the world stage (module docstring, item 2)."""
+
+    def __init__(self, cfg: TrainConfig, model: FutureX, total_var: list[float]) -> None:
+        self.cfg = cfg
+        self.model = model
+        self.total_var = total_var  # [K]
+        self.pose_weights = pose_weight_tensor(cfg.pose_weights, model.cfg.horizon)  # [T] or None
+
+    def batch(self, lat: FrozenLatents, idx: np.ndarray) -> dict[str, Any]:
+        n = self.model.cfg.seg_len
+        t = torch.from_numpy(idx)
+        return {"z0": lat.z[t], "w": lat.w[t], "w_gt": lat.w_gt[t],
+                "targets": [lat.z[t + (k + 1) * n] for k in range(self.model.cfg.segments)]}
+
+    def forward(self, b: dict[str, Any]) -> dict[str, Any]:
+        """Rollouts on w_gt (for L_lat) and on w (S's input, detached), the refined plan and the switch logit."""
+        m = self.model
+        assert m.summarizer is not None and m.switch is not None
+        on_gt = m.rollout(b["z0"], b["w_gt"])  # K × [B, L, C]
+        with torch.no_grad():
+            on_w = m.rollout(b["z0"], b["w"])  # K × [B, L, C]
+        w_ref = b["w"] + m.summarizer([b["z0"], *on_w], b["w"])  # [B, T, 3]
+        return {"on_gt": on_gt, "on_w": on_w, "w_ref": w_ref, "d_logit": m.switch(b["z0"])}
+
+    def loss(self, b: dict[str, Any]) -> tuple[torch.Tensor, dict[str, float]]:
+        cfg = self.cfg
+        out = self.forward(b)
+        e_init = traj_l1(b["w"], b["w_gt"], self.pose_weights)  # [B], constant: π is frozen
+        e_ref = traj_l1(out["w_ref"], b["w_gt"], self.pose_weights)  # [B]
+        g = (improvement_ratio(e_init, e_ref) > cfg.alpha).float()  # [B]
+        l_traj = (g * e_ref).mean() + cfg.refine_all_weight * e_ref.mean()
+        l_lat = latent_nmse(out["on_gt"], b["targets"], self.total_var)
+        l_auto = auto_loss(out["d_logit"], g)
+        total = l_traj + cfg.lambda_lat * l_lat + 0.1 * l_auto  # λ2 = 0.1 (SPEC §10)
+        return total, {"total": float(total.detach()), "traj": float(l_traj.detach()), "lat": float(l_lat.detach()),
+                       "auto": float(l_auto.detach()), "e_init": float(e_init.mean()),
+                       "e_ref": float(e_ref.detach().mean()), "think_ratio": float(g.mean())}
+
+    @torch.no_grad()
+    def validate(self, lat: FrozenLatents, idx: np.ndarray) -> dict[str, float]:
+        """Held-out metrics: trajectory L1 (poses alike, as the joint stage's validation), the switch, and the
+        imagination error of the rollout on w (what a thinking call makes) against copying z⁰, both scored on
+        the deployed encoder's own future latents and divided by the targets' total variance."""
+        cfg, m = self.cfg, self.model
+        m.eval()
+        k_segs = m.cfg.segments
+        sums: dict[str, float] = {}
+        for a in range(0, len(idx), cfg.batch_size):
+            b = self.batch(lat, idx[a:a + cfg.batch_size])
+            out = self.forward(b)
+            e_init, e_ref = traj_l1(b["w"], b["w_gt"]), traj_l1(out["w_ref"], b["w_gt"])  # [B]
+            g = (improvement_ratio(e_init, e_ref) > cfg.alpha).float()
+            think = torch.sigmoid(out["d_logit"]) > THINK_THRESHOLD  # [B]
+            parts = {"val_l1_w": e_init, "val_l1_wref": e_ref, "val_l1_auto": torch.where(think, e_ref, e_init),
+                     "val_think_share": think.float(), "val_g_share": g,
+                     "val_switch_acc": (think.float() == g).float()}
+            for k in range(k_segs):
+                tgt = b["targets"][k].flatten(1)  # [B, L·C]
+                parts[f"val_sse_rollout_k{k + 1}"] = (out["on_w"][k].flatten(1) - tgt).pow(2).sum(1)
+                parts[f"val_sse_rollout_wgt_k{k + 1}"] = (out["on_gt"][k].flatten(1) - tgt).pow(2).sum(1)
+                parts[f"val_sse_copy_k{k + 1}"] = (b["z0"].flatten(1) - tgt).pow(2).sum(1)
+            for key, v in parts.items():
+                sums[key] = sums.get(key, 0.0) + float(v.double().sum())
+        m.train()
+        n = max(len(idx), 1)
+        row = {key: v / n for key, v in sums.items() if not key.startswith("val_sse_")}
+        var = target_variances(lat, idx, m.cfg.seg_len, k_segs)
+        for k in range(k_segs):
+            for what in ("rollout", "rollout_wgt", "copy"):
+                row[f"val_nerr_{what}_k{k + 1}"] = sums[f"val_sse_{what}_k{k + 1}"] / n / max(var[k], 1e-9)
+            row[f"val_target_var_k{k + 1}"] = var[k]
+        return row
+
+
+def train_world(cfg: TrainConfig, quiet: bool = False) -> Path:
+    """Run the world stage of ``cfg`` (``stage: world``); returns the shipped checkpoint."""
+    if cfg.kind != "futurex" or not cfg.init_weights:
+        raise ValueError(f"train config {cfg.name!r}: 'stage: world' needs kind 'futurex' and 'init_weights' "
+                         f"(the joint-stage checkpoint whose f and π it freezes), got kind {cfg.kind!r}, "
+                         f"init_weights {cfg.init_weights!r}")
+    if cfg.latent_loss != "nmse" or cfg.latent_plan != "w_gt":
+        raise ValueError(f"train config {cfg.name!r}: the world stage trains L_lat as 'latent_loss: nmse' on "
+                         f"'latent_plan: w_gt' only, got {cfg.latent_loss!r} / {cfg.latent_plan!r}")
+    torch.manual_seed(cfg.seed)
+    rng = np.random.default_rng(cfg.seed)
+    torch.set_num_threads(cfg.threads)
+    model, model_cfg, init_manifest = load_checkpoint(cfg.init_weights)
+    if not model_cfg.world_model:
+        raise ValueError(f"train config {cfg.name!r}: init_weights {cfg.init_weights} is an ltf checkpoint")
+    data = cached_arrays(cfg)
+    expert_routes = (None if data.episode_root is None else
+                     [k for k, r in zip(data.route_key, data.episode_root.tolist(), strict=True) if r == 0])
+    train_idx, val_idx = split_by_route(data, cfg.val_fraction, cfg.seed, expert_routes)
+    if data.episode_root is not None:
+        val_idx = val_idx[data.episode_root[data.episode[val_idx]] == 0]
+    if cfg.keep_standing < 1.0:
+        train_idx = thin_standing(data, train_idx, cfg.keep_standing, cfg.seed)
+    val_idx = val_idx[:: max(1, len(val_idx) // cfg.max_val_samples)]
+    t0 = time.perf_counter()
+    lat = encode_frames(model, data, quiet=quiet)
+    del data  # the BEVs are not needed again
+    print(f"{cfg.name}: encoded {len(lat.z)} frames in {time.perf_counter() - t0:.0f} s; {len(train_idx)} train / "
+          f"{len(val_idx)} val samples", file=sys.stderr)
+    params = trainable_parameters(model)
+    model.train()
+    objective = WorldObjective(cfg, model, target_variances(lat, train_idx, model_cfg.seg_len, model_cfg.segments))
+    opt = torch.optim.Adam(params, lr=cfg.lr, weight_decay=cfg.weight_decay)
+    out_dir = Path(cfg.out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    csv_path, png_path = out_dir / f"{cfg.name}_losses.csv", out_dir / f"{cfg.name}_curves.png"
+    rows: list[dict[str, float]] = [{"epoch": 0, "minutes": 0.0, "samples": 0} | objective.validate(lat, val_idx)]
+    print("epoch 0 (init): " + ", ".join(f"{k}={v:.4g}" for k, v in rows[0].items() if isinstance(v, float)),
+          file=sys.stderr)
+    t0 = time.perf_counter()
+    for epoch in range(1, cfg.epochs + 1):
+        perm = rng.permutation(train_idx)
+        if cfg.samples_per_epoch:
+            perm = perm[: cfg.samples_per_epoch]
+        sums: dict[str, float] = {}
+        steps = 0
+        for a in range(0, len(perm) - cfg.batch_size + 1, cfg.batch_size):
+            loss, parts = objective.loss(objective.batch(lat, perm[a:a + cfg.batch_size]))
+            opt.zero_grad(set_to_none=True)
+            loss.backward()
+            torch.nn.utils.clip_grad_norm_(params, 5.0)
+            opt.step()
+            for k, v in parts.items():
+                sums[k] = sums.get(k, 0.0) + v
+            steps += 1
+        minutes = (time.perf_counter() - t0) / 60.0
+        row = {"epoch": epoch, "minutes": round(minutes, 2), "samples": steps * cfg.batch_size}
+        row |= {k: v / max(steps, 1) for k, v in sums.items()} | objective.validate(lat, val_idx)
+        rows.append(row)
+        _write_rows(csv_path, rows)
+        plot_curves(csv_path, png_path)
+        manifest = {
+            "training_data": {"root": cfg.data_root, "extra_roots": list(cfg.extra_data_roots),
+                              "init_weights": cfg.init_weights, "train_samples": int(len(train_idx)),
+                              "val_samples": int(len(val_idx))},
+            "epochs": epoch, "train_config": dataclasses.asdict(cfg),
+            "joint_stage": {k: init_manifest.get(k) for k in ("training_data", "epochs", "train_config")}}
+        save_checkpoint(out_dir / f"{cfg.name}_epoch{epoch}.pt", model, model_cfg, manifest)
+        print(f"epoch {epoch}: " + ", ".join(f"{k}={v:.4g}" for k, v in row.items() if isinstance(v, float)),
+              file=sys.stderr)
+        if minutes > cfg.max_minutes:
+            break
+    return ship_best(cfg, rows[1:])
+
+
+def _write_rows(path: Path, rows: list[dict[str, float]]) -> None:
+    keys = list(rows[-1])
+    with path.open("w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=keys, extrasaction="ignore")
+        w.writeheader()
+        w.writerows(rows)
+

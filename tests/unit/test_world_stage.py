@@ -1,0 +1,55 @@
+"""The world stage trains W, E_traj, S and G only, against the frozen encoder's own latents (pure torch, no data)."""
+
+from __future__ import annotations
+
+import numpy as np
+import torch
+
+from policies.futurex.model import FutureX, FutureXConfig
+from policies.futurex.train import TrainConfig
+from policies.futurex.world_stage import FrozenLatents, WorldObjective, target_variances, trainable_parameters
+
+CFG = FutureXConfig(token_dim=32, grid=2, enc_widths=(8, 16), n_heads=2)
+
+
+def _latents(n: int, seed: int) -> FrozenLatents:
+    g = torch.Generator().manual_seed(seed)
+    lat = CFG.grid * CFG.grid + 1
+    return FrozenLatents(torch.randn(n, lat, CFG.token_dim, generator=g), torch.randn(n, CFG.horizon, 3, generator=g),
+                         torch.randn(n, CFG.horizon, 3, generator=g))
+
+
+def test_a_world_step_moves_w_s_g_and_leaves_the_encoder_and_policy_head_alone() -> None:
+    torch.manual_seed(0)
+    model = FutureX(CFG)
+    frozen = {k: v.clone() for k, v in model.state_dict().items() if k.startswith(("encoder.", "policy."))}
+    before = {k: v.clone() for k, v in model.state_dict().items() if k.startswith(("world.", "summarizer."))}
+    lat = _latents(40, 1)
+    idx = np.arange(0, 40 - 2 * CFG.seg_len)
+    obj = WorldObjective(TrainConfig(alpha=0.1, lambda_lat=1.0, refine_all_weight=1.0), model,
+                         target_variances(lat, idx, CFG.seg_len, CFG.segments))
+    opt = torch.optim.Adam(trainable_parameters(model), lr=1e-2)
+    for _ in range(3):
+        loss, parts = obj.loss(obj.batch(lat, idx[:16]))
+        opt.zero_grad()
+        loss.backward()
+        opt.step()
+    state = model.state_dict()
+    assert all(torch.equal(state[k], v) for k, v in frozen.items())
+    assert any(not torch.equal(state[k], v) for k, v in before.items() if k.startswith("world."))
+    assert any(not torch.equal(state[k], v) for k, v in before.items() if k.startswith("summarizer."))
+    assert set(parts) >= {"lat", "traj", "auto", "think_ratio"}
+
+
+def test_validation_scores_copy_against_the_frames_k_segments_later() -> None:
+    model = FutureX(CFG)
+    lat = _latents(30, 2)
+    idx = np.arange(0, 30 - 2 * CFG.seg_len)
+    obj = WorldObjective(TrainConfig(batch_size=7), model, [1.0, 1.0])
+    row = obj.validate(lat, idx)
+    for k in (1, 2):
+        tgt = lat.z[idx + k * CFG.seg_len].double().flatten(1)
+        expect = float((lat.z[idx].double().flatten(1) - tgt).pow(2).sum(1).mean() / tgt.var(0, unbiased=False).sum())
+        assert abs(row[f"val_nerr_copy_k{k}"] - expect) < 1e-6 * expect
+        assert row[f"val_target_var_k{k}"] == target_variances(lat, idx, CFG.seg_len, CFG.segments)[k - 1]
+    assert row["val_l1_w"] > 0 and 0.0 <= row["val_think_share"] <= 1.0
