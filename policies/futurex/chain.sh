@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # The FutureX training chain (issue 13): expert data, behaviour cloning, two DAgger rounds, for FutureX (K = 2)
-# and the ltf baseline side by side. Hours of CPU: run it in the background and let it run across sessions,
+# and the ltf baseline side by side; after each FutureX training (the joint stage) its world stage
+# (policies/futurex/world_stage.py: f and π frozen, W, S, G on the deployed encoder's own latents, ~25 min).
+# Hours of CPU: run it in the background and let it run across sessions,
 #
 #   nohup bash policies/futurex/chain.sh > logs/chain.log 2>&1 &
 #
@@ -63,8 +65,9 @@ train_all() {  # train_all CONFIG...: train the configs side by side (one thread
 # 1. expert episodes: the autopilot on every bundled train_*.yaml suite, seeds 0-2
 step expert collect_to datasets/expert --workers 2 --seeds 0,1,2
 
-# 2. behaviour cloning
+# 2. behaviour cloning, then FutureX's world stage (f and π frozen; W, S, G on the deployed encoder's latents)
 step bc train_all "$cfg/futurex2_k2.yaml" "$cfg/ltf2.yaml"
+step bc_world train_all "$cfg/futurex2_k2_world.yaml"
 
 # 3. DAgger round 1: each learner drives its own rollouts, the autopilot takes over and labels
 dagger_round() {  # dagger_round ROUND SEEDS FUTUREX_WEIGHTS LTF_WEIGHTS
@@ -76,11 +79,14 @@ dagger_round() {  # dagger_round ROUND SEEDS FUTUREX_WEIGHTS LTF_WEIGHTS
   wait "$a"
   wait "$b"
 }
+# (round 1's FutureX learner is the behaviour-cloned joint stage: its collection started before the world stage existed)
 step dagger1_collect dagger_round 1 100,101 "$weights/futurex2_k2.pt" "$weights/ltf2.pt"
 step dagger1_train train_all "$cfg/futurex2_k2_dagger1.yaml" "$cfg/ltf2_dagger1.yaml"
+step dagger1_world train_all "$cfg/futurex2_k2_dagger1_world.yaml"
 
 # 4. DAgger round 2, on the round-1 weights; training aggregates every round's frames
-step dagger2_collect dagger_round 2 102,103 "$weights/futurex2_k2_dagger1.pt" "$weights/ltf2_dagger1.pt"
+step dagger2_collect dagger_round 2 102,103 "$weights/futurex2_k2_dagger1_world.pt" "$weights/ltf2_dagger1.pt"
 step dagger2_train train_all "$cfg/futurex2_k2_dagger2.yaml" "$cfg/ltf2_dagger2.yaml"
+step dagger2_world train_all "$cfg/futurex2_k2_dagger2_world.yaml"
 
 echo "chain: complete $(date -u +%FT%TZ)"

@@ -407,6 +407,26 @@ def _load_resume(cfg: TrainConfig, model: FutureX, opt: torch.optim.Optimizer, o
     return epoch, list(state["rows"]), float(state["minutes"])
 
 
+def extra_root_mask(data: DatasetArrays, idx: np.ndarray) -> np.ndarray:
+    """bool [len(idx)]: the frame comes from an extra root (a DAgger round), not from data_root."""
+    if data.episode_root is None:
+        return np.zeros(len(idx), dtype=bool)
+    return data.episode_root[data.episode[idx]] > 0
+
+
+def epoch_samples(cfg: TrainConfig, rng: np.random.Generator, train_idx: np.ndarray, extra: np.ndarray) -> np.ndarray:
+    """One epoch's training frames in order: ``extra_share`` of ``samples_per_epoch`` from the extra roots
+    (``extra`` [N_train] bool, drawn with replacement only if they are too few), the rest from data_root;
+    without extra_share a permutation of every frame (cut to samples_per_epoch if set)."""
+    if cfg.extra_share > 0.0:
+        n_extra = int(round(cfg.extra_share * cfg.samples_per_epoch))
+        return rng.permutation(np.concatenate([
+            rng.choice(train_idx[extra], n_extra, replace=n_extra > int(extra.sum())),
+            rng.permutation(train_idx[~extra])[: cfg.samples_per_epoch - n_extra]]))
+    perm = rng.permutation(train_idx)
+    return perm[: cfg.samples_per_epoch] if cfg.samples_per_epoch else perm
+
+
 def train(cfg: TrainConfig, resume: bool = False) -> Path:
     """Train, checkpoint every epoch, ship the best epoch to weights_dir; returns the shipped .pt.
 
@@ -432,9 +452,7 @@ def train(cfg: TrainConfig, resume: bool = False) -> Path:
     out_dir = Path(cfg.out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     csv_path, png_path = out_dir / f"{cfg.name}_losses.csv", out_dir / f"{cfg.name}_curves.png"
-    extra = np.zeros(len(train_idx), dtype=bool)  # [N_train] sample from an extra root (DAgger)
-    if data.episode_root is not None:
-        extra = data.episode_root[data.episode[train_idx]] > 0
+    extra = extra_root_mask(data, train_idx)  # [N_train] sample from an extra root (DAgger)
     print(f"{cfg.name}: {len(train_idx)} train ({int(extra.sum())} from extra roots) / {len(val_idx)} val samples, "
           f"{sum(p.numel() for p in model.parameters())} parameters", file=sys.stderr)
     objective = Objective(cfg, model)
@@ -450,15 +468,7 @@ def train(cfg: TrainConfig, resume: bool = False) -> Path:
     if done and (done >= cfg.epochs or minutes0 > cfg.max_minutes):
         return ship_best(cfg, rows)
     for epoch in range(done + 1, cfg.epochs + 1):
-        if cfg.extra_share > 0.0:
-            n_extra = int(round(cfg.extra_share * cfg.samples_per_epoch))
-            perm = rng.permutation(np.concatenate([
-                rng.choice(train_idx[extra], n_extra, replace=n_extra > int(extra.sum())),
-                rng.permutation(train_idx[~extra])[: cfg.samples_per_epoch - n_extra]]))
-        else:
-            perm = rng.permutation(train_idx)
-            if cfg.samples_per_epoch:
-                perm = perm[: cfg.samples_per_epoch]
+        perm = epoch_samples(cfg, rng, train_idx, extra)
         sums: dict[str, float] = {}
         steps = 0
         bar = tqdm(range(0, len(perm) - cfg.batch_size + 1, cfg.batch_size), desc=f"epoch {epoch}", file=sys.stderr,

@@ -44,7 +44,15 @@ from policies.futurex.data import DatasetArrays, split_by_route, thin_standing
 from policies.futurex.losses import auto_loss, improvement_ratio, latent_nmse, pose_weight_tensor, traj_l1
 from policies.futurex.model import THINK_THRESHOLD, FutureX
 from policies.futurex.policy import load_checkpoint, save_checkpoint
-from policies.futurex.train import Batcher, TrainConfig, cached_arrays, plot_curves, ship_best
+from policies.futurex.train import (
+    Batcher,
+    TrainConfig,
+    cached_arrays,
+    epoch_samples,
+    extra_root_mask,
+    plot_curves,
+    ship_best,
+)
 
 TRAINED = ("traj_encoder", "world", "summarizer", "switch")  # the modules this stage trains; f and π stay frozen
 
@@ -195,11 +203,12 @@ def train_world(cfg: TrainConfig, quiet: bool = False) -> Path:
     if cfg.keep_standing < 1.0:
         train_idx = thin_standing(data, train_idx, cfg.keep_standing, cfg.seed)
     val_idx = val_idx[:: max(1, len(val_idx) // cfg.max_val_samples)]
+    extra = extra_root_mask(data, train_idx)  # [N_train] from a DAgger round
     t0 = time.perf_counter()
     lat = encode_frames(model, data, quiet=quiet)
     del data  # the BEVs are not needed again
-    print(f"{cfg.name}: encoded {len(lat.z)} frames in {time.perf_counter() - t0:.0f} s; {len(train_idx)} train / "
-          f"{len(val_idx)} val samples", file=sys.stderr)
+    print(f"{cfg.name}: encoded {len(lat.z)} frames in {time.perf_counter() - t0:.0f} s; {len(train_idx)} train "
+          f"({int(extra.sum())} from extra roots) / {len(val_idx)} val samples", file=sys.stderr)
     params = trainable_parameters(model)
     model.train()
     objective = WorldObjective(cfg, model, target_variances(lat, train_idx, model_cfg.seg_len, model_cfg.segments))
@@ -212,9 +221,7 @@ def train_world(cfg: TrainConfig, quiet: bool = False) -> Path:
           file=sys.stderr)
     t0 = time.perf_counter()
     for epoch in range(1, cfg.epochs + 1):
-        perm = rng.permutation(train_idx)
-        if cfg.samples_per_epoch:
-            perm = perm[: cfg.samples_per_epoch]
+        perm = epoch_samples(cfg, rng, train_idx, extra)
         sums: dict[str, float] = {}
         steps = 0
         for a in range(0, len(perm) - cfg.batch_size + 1, cfg.batch_size):
