@@ -11,7 +11,7 @@ init_weights: policies/futurex/weights/futurex2_k2_dagger2.pt
 model: {segments: 2, stem_kernel: 4, stem_stride: 4, enc_widths: [32, 64]}
 epochs: 20
 samples_per_epoch: 12000
-max_minutes: 20
+max_minutes: 30
 batch_size: 64
 lr: 0.0003
 threads: 1
