@@ -282,6 +282,9 @@ def _val_metrics(model: FutureX, batcher: Batcher, idx: np.ndarray, cfg: TrainCo
 
 
 def plot_curves(csv_path: Path, png_path: Path) -> None:
+    """Training losses; validation trajectory errors [m]; and, for FutureX, the validation imagination error
+    (rollout and copy-z⁰ per segment k, normalised: the mean latent scores 1). Shares, accuracies and the
+    targets' variances stay in the CSV."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -289,16 +292,17 @@ def plot_curves(csv_path: Path, png_path: Path) -> None:
     import pandas as pd
 
     df = pd.read_csv(csv_path)
-    cols = [c for c in df.columns if c not in ("epoch", "minutes", "samples")]
-    fig, axes = plt.subplots(1, 2, figsize=(11, 4))
-    for c in cols:
-        ax = axes[1] if c.startswith("val_") else axes[0]
-        if c in ("val_switch_acc", "val_think_share", "val_g_share", "think_ratio"):
-            continue
-        ax.plot(df["epoch"], df[c], marker="o", label=c)
-    axes[0].set_title("training losses")
-    axes[1].set_title("validation L1 / ADE / FDE [m]")
-    for ax in axes:
+    skip = ("val_switch_acc", "val_think_share", "val_g_share", "think_ratio")
+    cols = [c for c in df.columns if c not in ("epoch", "minutes", "samples", *skip) and "target_var" not in c]
+    panels = {"training losses": [c for c in cols if not c.startswith("val_")],
+              "validation L1 / ADE / FDE [m]": [c for c in cols if c.startswith("val_") and "nerr" not in c],
+              "validation imagination error (mean latent = 1)": [c for c in cols if c.startswith("val_nerr")]}
+    panels = {title: names for title, names in panels.items() if names}
+    fig, axes = plt.subplots(1, len(panels), figsize=(5.5 * len(panels), 4), squeeze=False)
+    for ax, (title, names) in zip(axes[0], panels.items(), strict=True):
+        for c in names:
+            ax.plot(df["epoch"], df[c], marker="o", label=c, linestyle="--" if "copy" in c else "-")
+        ax.set_title(title)
         ax.set_xlabel("epoch")
         ax.legend(fontsize=7)
         ax.grid(alpha=0.3)
