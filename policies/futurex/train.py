@@ -70,6 +70,7 @@ class TrainConfig:
     #                         drove the real future; S still reads the rollout on w, so w_gt never reaches S)
     decouple_refine: bool = False  # e_ref (and β's term) score w.detach() + offsets: π learns from e_init only
     pose_weights: tuple[float, ...] = ()  # per-pose weights [T] of every trajectory L1, scaled to mean 1 (() = alike)
+    perception_weights: str = ""  # world stage only: take the frozen f and π from this checkpoint (FutureX or ltf)
     stage: str = "joint"  # "joint": every module together (this file) | "world": f and π frozen from init_weights,
     #                       W, E_traj, S, G on the frozen encoder's own latents (policies/futurex/world_stage.py)
 
@@ -89,6 +90,8 @@ class TrainConfig:
         for key, allowed in choices.items():
             if getattr(self, key) not in allowed:
                 raise ValueError(f"train config field {key!r} must be one of {allowed}, got {getattr(self, key)!r}")
+        if self.perception_weights and self.stage != "world":
+            raise ValueError("train config field 'perception_weights' is for 'stage: world' only")
         if not 0.0 <= self.ema_decay < 1.0:
             raise ValueError(f"train config field 'ema_decay' must be in [0, 1), got {self.ema_decay!r}")
 

@@ -8,7 +8,8 @@ futurex2_k2's behaviour cloning (``benchmarks/imagination_error.py``, the model'
 +4 s, worst where the ego stands (0.134 vs 0.017): W had learnt the EMA encoder's space, which lags the online
 one. Freezing the encoder removes the gap by construction: the targets are the deployed encoder's encodings.
 
-What this stage does, from ``init_weights`` (a joint-stage FutureX checkpoint):
+What this stage does, from ``init_weights`` (a joint-stage FutureX checkpoint), or with f and π taken from
+``perception_weights`` (e.g. the ltf baseline: ``world_stage_model``):
 
 1. Encodes every frame of the data once with the frozen encoder (eval mode, as a planning call does):
    Z [N, L, C], and π's plan w = π(z⁰) [N, T, 3]. The BEV never goes through the CNN again, so an epoch costs
@@ -42,7 +43,7 @@ import torch
 
 from policies.futurex.data import DatasetArrays, split_by_route, thin_standing
 from policies.futurex.losses import auto_loss, improvement_ratio, latent_nmse, pose_weight_tensor, traj_l1
-from policies.futurex.model import THINK_THRESHOLD, FutureX
+from policies.futurex.model import THINK_THRESHOLD, FutureX, FutureXConfig
 from policies.futurex.policy import load_checkpoint, save_checkpoint
 from policies.futurex.train import (
     Batcher,
@@ -179,21 +180,49 @@ class WorldObjective:
         return row
 
 
+def world_stage_model(cfg: TrainConfig) -> tuple[FutureX, FutureXConfig, dict[str, Any]]:
+    """The model the world stage starts from, and the manifest of where it came from.
+
+    ``init_weights`` (a FutureX checkpoint) gives the architecture and every module's start; without it the model
+    is built fresh from ``cfg.model`` (W, E_traj, S, G from their initialisation, seeded). ``perception_weights``
+    (a FutureX or ltf checkpoint) then replaces f and π, which this stage freezes: a world stage on top of an ltf
+    baseline makes FutureX's Instant that baseline's plans exactly, so Thinking − Instant is the effect of
+    thinking alone."""
+    where = f"train config {cfg.name!r}"
+    if cfg.init_weights:
+        model, model_cfg, manifest = load_checkpoint(cfg.init_weights)
+        if not model_cfg.world_model:
+            raise ValueError(f"{where}: init_weights {cfg.init_weights} is an ltf checkpoint")
+    elif cfg.perception_weights:
+        model_cfg = FutureXConfig.from_dict(cfg.model | {"world_model": True})
+        model, manifest = FutureX(model_cfg), {}
+    else:
+        raise ValueError(f"{where}: 'stage: world' needs 'init_weights' (a FutureX checkpoint) or "
+                         "'perception_weights' (the checkpoint whose f and π it freezes)")
+    if cfg.perception_weights:
+        donor, donor_cfg, donor_manifest = load_checkpoint(cfg.perception_weights)
+        for name in ("encoder", "policy"):
+            try:
+                getattr(model, name).load_state_dict(getattr(donor, name).state_dict())
+            except RuntimeError as exc:
+                raise ValueError(f"{where}: perception_weights {cfg.perception_weights}: its {name} does not fit the "
+                                 f"world stage's model ({exc})") from None
+        manifest = {"perception": {k: donor_manifest.get(k) for k in ("kind", "training_data", "epochs")}} | {
+            k: manifest.get(k) for k in ("training_data", "epochs", "train_config") if k in manifest}
+    return model, model_cfg, manifest
+
+
 def train_world(cfg: TrainConfig, quiet: bool = False) -> Path:
     """Run the world stage of ``cfg`` (``stage: world``); returns the shipped checkpoint."""
-    if cfg.kind != "futurex" or not cfg.init_weights:
-        raise ValueError(f"train config {cfg.name!r}: 'stage: world' needs kind 'futurex' and 'init_weights' "
-                         f"(the joint-stage checkpoint whose f and π it freezes), got kind {cfg.kind!r}, "
-                         f"init_weights {cfg.init_weights!r}")
+    if cfg.kind != "futurex":
+        raise ValueError(f"train config {cfg.name!r}: 'stage: world' needs kind 'futurex', got {cfg.kind!r}")
     if cfg.latent_loss != "nmse" or cfg.latent_plan != "w_gt":
         raise ValueError(f"train config {cfg.name!r}: the world stage trains L_lat as 'latent_loss: nmse' on "
                          f"'latent_plan: w_gt' only, got {cfg.latent_loss!r} / {cfg.latent_plan!r}")
     torch.manual_seed(cfg.seed)
     rng = np.random.default_rng(cfg.seed)
     torch.set_num_threads(cfg.threads)
-    model, model_cfg, init_manifest = load_checkpoint(cfg.init_weights)
-    if not model_cfg.world_model:
-        raise ValueError(f"train config {cfg.name!r}: init_weights {cfg.init_weights} is an ltf checkpoint")
+    model, model_cfg, init_manifest = world_stage_model(cfg)
     data = cached_arrays(cfg)
     expert_routes = (None if data.episode_root is None else
                      [k for k, r in zip(data.route_key, data.episode_root.tolist(), strict=True) if r == 0])
@@ -244,7 +273,7 @@ def train_world(cfg: TrainConfig, quiet: bool = False) -> Path:
                               "init_weights": cfg.init_weights, "train_samples": int(len(train_idx)),
                               "val_samples": int(len(val_idx))},
             "epochs": epoch, "train_config": dataclasses.asdict(cfg),
-            "joint_stage": {k: init_manifest.get(k) for k in ("training_data", "epochs", "train_config")}}
+            "started_from": init_manifest}
         save_checkpoint(out_dir / f"{cfg.name}_epoch{epoch}.pt", model, model_cfg, manifest)
         print(f"epoch {epoch}: " + ", ".join(f"{k}={v:.4g}" for k, v in row.items() if isinstance(v, float)),
               file=sys.stderr)

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import torch
 
@@ -53,3 +55,28 @@ def test_validation_scores_copy_against_the_frames_k_segments_later() -> None:
         assert abs(row[f"val_nerr_copy_k{k}"] - expect) < 1e-6 * expect
         assert row[f"val_target_var_k{k}"] == target_variances(lat, idx, CFG.seg_len, CFG.segments)[k - 1]
     assert row["val_l1_w"] > 0 and 0.0 <= row["val_think_share"] <= 1.0
+
+
+def test_perception_weights_put_an_ltf_baselines_f_and_pi_under_a_fresh_world_model(tmp_path: Path) -> None:
+    import dataclasses
+
+    import pytest
+
+    from policies.futurex.policy import save_checkpoint
+    from policies.futurex.world_stage import world_stage_model
+
+    ltf = FutureX(dataclasses.replace(CFG, world_model=False))
+    save_checkpoint(tmp_path / "ltf.pt", ltf)
+    cfg = TrainConfig(stage="world", perception_weights=str(tmp_path / "ltf.pt"), model=CFG.to_dict())
+    model, model_cfg, manifest = world_stage_model(cfg)
+    assert model_cfg.world_model and model.world is not None
+    for name in ("encoder", "policy"):
+        mine, theirs = getattr(model, name).state_dict(), getattr(ltf, name).state_dict()
+        assert all(torch.equal(mine[k], theirs[k]) for k in theirs)
+    assert manifest["perception"]["kind"] == "ltf"
+    wider = FutureX(dataclasses.replace(CFG, world_model=False, token_dim=64))
+    save_checkpoint(tmp_path / "wide.pt", wider)
+    with pytest.raises(ValueError, match="does not fit"):
+        world_stage_model(dataclasses.replace(cfg, perception_weights=str(tmp_path / "wide.pt")))
+    with pytest.raises(ValueError, match="'stage: world' only"):
+        TrainConfig(perception_weights="x.pt")
