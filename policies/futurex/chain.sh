@@ -65,9 +65,13 @@ train_all() {  # train_all CONFIG...: train the configs side by side (one thread
 # 1. expert episodes: the autopilot on every bundled train_*.yaml suite, seeds 0-2
 step expert collect_to datasets/expert --workers 2 --seeds 0,1,2
 
-# 2. behaviour cloning, then FutureX's world stage (f and π frozen; W, S, G on the deployed encoder's latents)
+# 2. behaviour cloning, then FutureX's world stage (f and π frozen; W, S, G on the deployed encoder's latents).
+#    futurex2_k2 is the joint stage (SPEC §10's training with the session-7 deviations); its π drives far worse than
+#    ltf2's (town01_like, 18 pairs: Instant - ltf2 ΔDS -29.2 [-39.5, -17.2]), so from here on FutureX is the world
+#    stage on top of ltf's f and π (futurex2_k2_on_ltf2: its Instant is ltf's, Thinking - Instant is thinking alone)
 step bc train_all "$cfg/futurex2_k2.yaml" "$cfg/ltf2.yaml"
 step bc_world train_all "$cfg/futurex2_k2_world.yaml"
+step bc_on_ltf2 train_all "$cfg/futurex2_k2_on_ltf2.yaml"
 
 # 3. DAgger round 1: each learner drives its own rollouts, the autopilot takes over and labels
 dagger_round() {  # dagger_round ROUND SEEDS FUTUREX_WEIGHTS LTF_WEIGHTS
@@ -79,14 +83,15 @@ dagger_round() {  # dagger_round ROUND SEEDS FUTUREX_WEIGHTS LTF_WEIGHTS
   wait "$a"
   wait "$b"
 }
-# (round 1's FutureX learner is the behaviour-cloned joint stage: its collection started before the world stage existed)
+# (round 1's FutureX learner is the joint stage futurex2_k2: its collection started before the world stage existed).
+# Every round trains the shared f and π (ltf2_daggerN, on both learners' frames), then FutureX's world stage on them.
 step dagger1_collect dagger_round 1 100,101 "$weights/futurex2_k2.pt" "$weights/ltf2.pt"
-step dagger1_train train_all "$cfg/futurex2_k2_dagger1.yaml" "$cfg/ltf2_dagger1.yaml"
-step dagger1_world train_all "$cfg/futurex2_k2_dagger1_world.yaml"
+step dagger1_train train_all "$cfg/ltf2_dagger1.yaml"
+step dagger1_world train_all "$cfg/futurex2_k2_on_ltf2_dagger1.yaml"
 
 # 4. DAgger round 2, on the round-1 weights; training aggregates every round's frames
-step dagger2_collect dagger_round 2 102,103 "$weights/futurex2_k2_dagger1_world.pt" "$weights/ltf2_dagger1.pt"
-step dagger2_train train_all "$cfg/futurex2_k2_dagger2.yaml" "$cfg/ltf2_dagger2.yaml"
-step dagger2_world train_all "$cfg/futurex2_k2_dagger2_world.yaml"
+step dagger2_collect dagger_round 2 102,103 "$weights/futurex2_k2_on_ltf2_dagger1.pt" "$weights/ltf2_dagger1.pt"
+step dagger2_train train_all "$cfg/ltf2_dagger2.yaml"
+step dagger2_world train_all "$cfg/futurex2_k2_on_ltf2_dagger2.yaml"
 
 echo "chain: complete $(date -u +%FT%TZ)"
