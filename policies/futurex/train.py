@@ -414,6 +414,28 @@ def _load_resume(cfg: TrainConfig, model: FutureX, opt: torch.optim.Optimizer, o
     return epoch, list(state["rows"]), float(state["minutes"])
 
 
+def train_val_frames(cfg: TrainConfig, data: DatasetArrays) -> tuple[np.ndarray, np.ndarray]:
+    """(train, validation) frame indices of ``data``: split by route over the expert root's routes, so every
+    DAgger round and every stage validates on one set (the expert's own frames of held-out routes, never trained
+    on); most standing frames thinned out of training; validation cut to about ``max_val_samples``."""
+    expert_routes = (None if data.episode_root is None else
+                     [k for k, r in zip(data.route_key, data.episode_root.tolist(), strict=True) if r == 0])
+    train_idx, val_idx = split_by_route(data, cfg.val_fraction, cfg.seed, expert_routes)
+    if data.episode_root is not None:
+        val_idx = val_idx[data.episode_root[data.episode[val_idx]] == 0]
+    if cfg.keep_standing < 1.0:
+        train_idx = thin_standing(data, train_idx, cfg.keep_standing, cfg.seed)
+    return train_idx, val_idx[:: max(1, len(val_idx) // cfg.max_val_samples)]
+
+
+def write_loss_rows(path: Path, rows: list[dict[str, float]]) -> None:
+    """The per-epoch rows as CSV, columns of the last row (an earlier row missing one leaves it empty)."""
+    with path.open("w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(rows[-1]), extrasaction="ignore")
+        w.writeheader()
+        w.writerows(rows)
+
+
 def extra_root_mask(data: DatasetArrays, idx: np.ndarray) -> np.ndarray:
     """bool [len(idx)]: the frame comes from an extra root (a DAgger round), not from data_root."""
     if data.episode_root is None:
@@ -446,14 +468,7 @@ def train(cfg: TrainConfig, resume: bool = False) -> Path:
     data = cached_arrays(cfg)
     model_cfg = FutureXConfig.from_dict(cfg.model | {"world_model": cfg.kind == "futurex"})
     model = _init_model(cfg, model_cfg, device)
-    expert_routes = (None if data.episode_root is None else
-                     [k for k, r in zip(data.route_key, data.episode_root.tolist(), strict=True) if r == 0])
-    train_idx, val_idx = split_by_route(data, cfg.val_fraction, cfg.seed, expert_routes)
-    if data.episode_root is not None:  # one validation set across DAgger rounds: the expert's own frames of the
-        val_idx = val_idx[data.episode_root[data.episode[val_idx]] == 0]  # held-out routes (never trained on)
-    if cfg.keep_standing < 1.0:
-        train_idx = thin_standing(data, train_idx, cfg.keep_standing, cfg.seed)
-    val_idx = val_idx[:: max(1, len(val_idx) // cfg.max_val_samples)]
+    train_idx, val_idx = train_val_frames(cfg, data)
     batcher = Batcher(data, model_cfg.seg_len, model_cfg.segments, device)
     opt = torch.optim.Adam(model.parameters(), lr=cfg.lr, weight_decay=cfg.weight_decay)
     out_dir = Path(cfg.out_dir)
@@ -499,10 +514,7 @@ def train(cfg: TrainConfig, resume: bool = False) -> Path:
         row |= {k: v / max(steps, 1) for k, v in sums.items()}
         row |= _val_metrics(model, batcher, val_idx, cfg, objective.target_encoder)
         rows.append(row)
-        with csv_path.open("w", newline="") as f:
-            w = csv.DictWriter(f, fieldnames=list(rows[-1]))
-            w.writeheader()
-            w.writerows(rows)
+        write_loss_rows(csv_path, rows)
         plot_curves(csv_path, png_path)
         manifest = {"training_data": {"root": cfg.data_root, "extra_roots": list(cfg.extra_data_roots),
                                       "init_weights": cfg.init_weights, "episodes": len(data.route_key),

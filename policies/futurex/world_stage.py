@@ -4,9 +4,9 @@ Why (issue 13, item 2; ``docs/research/world_model_diagnosis.md``). The joint st
 against the latents of an EMA copy of the encoder, while the policy that drives has only the online encoder:
 the online z⁰ and its own future encodings are what a thinking call meets in closed loop. Measured on
 futurex2_k2's behaviour cloning (``benchmarks/imagination_error.py``, the model's own encoder on both sides,
-1986 frames), its rollout was 51 % *worse* than copying z⁰ at +2 s (nerr 0.260 vs 0.172) and 40 % worse at
-+4 s, worst where the ego stands (0.134 vs 0.017): W had learnt the EMA encoder's space, which lags the online
-one. Freezing the encoder removes the gap by construction: the targets are the deployed encoder's encodings.
+1986 frames), its rollout was 38 % *worse* than copying z⁰ at +2 s (nerr 0.234 vs 0.170) and 28 % worse at
++4 s (0.410 vs 0.320), worst where the ego stands (0.112 vs 0.017): W had learnt the EMA encoder's space, which
+lags the online one. Freezing the encoder removes the gap by construction: the targets are the deployed encoder's encodings.
 
 What this stage does, from ``init_weights`` (a joint-stage FutureX checkpoint), or with f and π taken from
 ``perception_weights`` (e.g. the ltf baseline: ``world_stage_model``):
@@ -31,7 +31,6 @@ Not resumable: an interrupted stage starts again (it takes minutes); ``--resume`
 
 from __future__ import annotations
 
-import csv
 import dataclasses
 import sys
 import time
@@ -41,7 +40,7 @@ from typing import Any
 import numpy as np
 import torch
 
-from policies.futurex.data import DatasetArrays, split_by_route, thin_standing
+from policies.futurex.data import DatasetArrays
 from policies.futurex.losses import auto_loss, improvement_ratio, latent_nmse, pose_weight_tensor, traj_l1
 from policies.futurex.model import THINK_THRESHOLD, FutureX, FutureXConfig
 from policies.futurex.policy import load_checkpoint, save_checkpoint
@@ -53,6 +52,8 @@ from policies.futurex.train import (
     extra_root_mask,
     plot_curves,
     ship_best,
+    train_val_frames,
+    write_loss_rows,
 )
 
 TRAINED = ("traj_encoder", "world", "summarizer", "switch")  # the modules this stage trains; f and π stay frozen
@@ -200,7 +201,7 @@ def world_stage_model(cfg: TrainConfig) -> tuple[FutureX, FutureXConfig, dict[st
         raise ValueError(f"{where}: 'stage: world' needs 'init_weights' (a FutureX checkpoint) or "
                          "'perception_weights' (the checkpoint whose f and π it freezes)")
     if cfg.perception_weights:
-        donor, donor_cfg, donor_manifest = load_checkpoint(cfg.perception_weights)
+        donor, _, donor_manifest = load_checkpoint(cfg.perception_weights)
         for name in ("encoder", "policy"):
             try:
                 getattr(model, name).load_state_dict(getattr(donor, name).state_dict())
@@ -224,14 +225,7 @@ def train_world(cfg: TrainConfig, quiet: bool = False) -> Path:
     torch.set_num_threads(cfg.threads)
     model, model_cfg, init_manifest = world_stage_model(cfg)
     data = cached_arrays(cfg)
-    expert_routes = (None if data.episode_root is None else
-                     [k for k, r in zip(data.route_key, data.episode_root.tolist(), strict=True) if r == 0])
-    train_idx, val_idx = split_by_route(data, cfg.val_fraction, cfg.seed, expert_routes)
-    if data.episode_root is not None:
-        val_idx = val_idx[data.episode_root[data.episode[val_idx]] == 0]
-    if cfg.keep_standing < 1.0:
-        train_idx = thin_standing(data, train_idx, cfg.keep_standing, cfg.seed)
-    val_idx = val_idx[:: max(1, len(val_idx) // cfg.max_val_samples)]
+    train_idx, val_idx = train_val_frames(cfg, data)  # the joint stage's split, so the same validation set
     extra = extra_root_mask(data, train_idx)  # [N_train] from a DAgger round
     t0 = time.perf_counter()
     lat = encode_frames(model, data, quiet=quiet)
@@ -266,7 +260,7 @@ def train_world(cfg: TrainConfig, quiet: bool = False) -> Path:
         row = {"epoch": epoch, "minutes": round(minutes, 2), "samples": steps * cfg.batch_size}
         row |= {k: v / max(steps, 1) for k, v in sums.items()} | objective.validate(lat, val_idx)
         rows.append(row)
-        _write_rows(csv_path, rows)
+        write_loss_rows(csv_path, rows)
         plot_curves(csv_path, png_path)
         manifest = {
             "training_data": {"root": cfg.data_root, "extra_roots": list(cfg.extra_data_roots),
@@ -280,12 +274,4 @@ def train_world(cfg: TrainConfig, quiet: bool = False) -> Path:
         if minutes > cfg.max_minutes:
             break
     return ship_best(cfg, rows[1:])
-
-
-def _write_rows(path: Path, rows: list[dict[str, float]]) -> None:
-    keys = list(rows[-1])
-    with path.open("w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=keys, extrasaction="ignore")
-        w.writeheader()
-        w.writerows(rows)
 
