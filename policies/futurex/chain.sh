@@ -40,6 +40,8 @@ step() {  # step NAME COMMAND...: run COMMAND once, then mark NAME done
 collect_to() {  # collect_to DIR ARGS...: collect into DIR.partial, write its manifest, then rename to DIR
   local out=$1
   shift
+  # a finished collection (renamed, with its MANIFEST) is kept: its sibling learner's may still be running
+  if [ -e "$out/MANIFEST" ]; then echo "chain: $out complete already"; return 0; fi
   mkdir -p "$out.partial"
   echo "started: $(date -u +%FT%TZ) at commit $(git rev-parse HEAD)" >> "$out.partial/STARTS"
   "$fx" collect --out "$out.partial" --quiet "$@"
