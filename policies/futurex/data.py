@@ -35,7 +35,7 @@ from harness.route import Route
 from harness.run.episode_io import load_episode, load_extra, load_meta
 from harness.sense.bev import BEV_VERSION, CHANNELS, BevRenderer, BevSpec
 from harness.sense.observation import RouteTracker
-from harness.suite import load_suite
+from harness.suite import SuiteError, load_suite, resolve_suite_path
 from harness.sumo.netmap import load_static_map
 
 HISTORY_FRAMES = 2  # frames before f rendered into the −0.5 s / −1.0 s channels
@@ -127,7 +127,7 @@ def _episode_arrays(path: Path, renderer_for: dict[str, BevRenderer], cfg: DataC
                     rng: np.random.Generator) -> tuple[dict[str, np.ndarray], str]:
     snaps, meta = load_episode(path)
     extra = load_extra(path)
-    suite_path = meta["suite_path"]
+    suite_path = str(episode_suite_path(meta["suite_path"]))
     if suite_path not in renderer_for:
         suite = load_suite(suite_path)
         renderer_for[suite_path] = BevRenderer(load_static_map(suite.network, suite.poly), BevSpec())
@@ -245,10 +245,26 @@ def _file_digest(path: Path) -> str:
     return hashlib.sha256(Path(path).read_bytes()).hexdigest()
 
 
+def episode_suite_path(recorded: str) -> Path:
+    """The suite an episode was collected on: the path it recorded, else the bundled suite of that file name.
+
+    Episodes record the absolute path of their suite, which names the clone that collected them
+    (committed episodes travel to clones elsewhere); a bundled suite is found again by its name.
+    """
+    p = Path(recorded)
+    if p.is_file():
+        return p
+    try:
+        return resolve_suite_path(p.name)
+    except SuiteError:
+        raise SuiteError(p, "the suite this episode was collected on is neither at its recorded path nor a bundled "
+                            "suite of that name in networks/") from None
+
+
 def _network_digests(suite_path: str) -> list[str]:
     """Digests of the network and polygon files a suite renders from ("missing: ..." where one is absent)."""
     try:
-        suite = load_suite(suite_path)
+        suite = load_suite(episode_suite_path(suite_path))
     except (OSError, ValueError) as exc:  # collected elsewhere: the path alone keys it
         return [f"unloadable: {type(exc).__name__}"]
     files = [Path(suite.network)] + ([Path(suite.poly)] if suite.poly else [])
@@ -268,10 +284,11 @@ def cache_key(episodes: Sequence[Path], horizon: int, seed: int, augment: bool =
     networks: dict[str, list[str]] = {}
     items = []
     for p in map(Path, episodes):
-        suite_path = str(load_meta(p).get("suite_path", ""))
-        if suite_path not in networks:
-            networks[suite_path] = _network_digests(suite_path)
-        items.append((f"{p.parent.name}/{p.name}", _file_digest(p), suite_path))
+        recorded = str(load_meta(p).get("suite_path", ""))
+        suite_name = Path(recorded).name  # not the path: it names the clone that collected the episode
+        if suite_name not in networks:
+            networks[suite_name] = _network_digests(recorded)
+        items.append((f"{p.parent.name}/{p.name}", _file_digest(p), suite_name))
     text = json.dumps({"recipe": recipe, "networks": networks, "episodes": items}, sort_keys=True)
     return hashlib.sha256(text.encode()).hexdigest()[:12]
 

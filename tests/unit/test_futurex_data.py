@@ -18,7 +18,7 @@ from harness.records import Boxes, EgoState, Snapshot
 from harness.run.episode_io import save_episode
 from harness.sense.bev import CHANNELS, BevRenderer
 from harness.sense.observation import RouteTracker
-from harness.suite import load_suite
+from harness.suite import SuiteError, load_suite
 from harness.sumo.netmap import load_static_map
 from policies.futurex import data as D
 from policies.futurex.train import load_caches
@@ -233,6 +233,21 @@ def test_stored_bev_is_the_renderers_bev_of_that_frame(tmp_path: Path) -> None:
         want = renderer.render(snap, tracker.route_ahead_world(), snaps[max(0, f - 2):f])  # [14, H, W]
         assert want.any()
         assert np.array_equal(D.unpack_bev(data.clean.bev[f], data.channels), want), f
+
+
+def test_episode_collected_in_another_clone_renders_on_the_bundled_suite_of_its_name(tmp_path: Path) -> None:
+    here = build(tmp_path / "here", north())
+    elsewhere_path = write_episode(tmp_path / "elsewhere", "r0", north(), suite_path=Path("/gone/clone/networks/ci.yaml"))
+    cfg = D.DataConfig(tmp_path / "elsewhere", horizon=T, augment=False)
+    elsewhere = D.build_arrays(cfg, [elsewhere_path], progress=False)
+    assert np.array_equal(here.clean.bev, elsewhere.clean.bev)
+    assert D._network_digests("/gone/clone/networks/ci.yaml") == D._network_digests(str(CI_SUITE)), \
+        "its key holds the bundled network's digests"
+
+
+def test_episode_of_an_unknown_suite_names_its_recorded_path() -> None:
+    with pytest.raises(SuiteError, match="/gone/networks/no_such_suite.yaml.*neither at its recorded path"):
+        D.episode_suite_path("/gone/networks/no_such_suite.yaml")
 
 
 # ---------------------------------------------------------------- the cache key
