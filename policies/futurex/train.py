@@ -165,10 +165,16 @@ def load_caches(caches: list[Path], horizon: int) -> DatasetArrays:
 
 def cached_arrays(cfg: TrainConfig) -> DatasetArrays:
     """``data_root``'s episodes, then those of every ``extra_data_roots`` entry, as one dataset."""
-    built = [_root_cache(Path(r), cfg) for r in (cfg.data_root, *cfg.extra_data_roots)]
-    if len(built) == 1 and built[0][1] is not None:
-        return built[0][1]  # just rendered: no need to read it back
-    return load_caches([c for c, _ in built], int(cfg.model.get("horizon", 8)))
+    roots = (cfg.data_root, *cfg.extra_data_roots)
+    if len(roots) == 1:
+        cache, data = _root_cache(Path(roots[0]), cfg)
+        if data is not None:
+            return data  # just rendered: no need to read it back
+        return load_caches([cache], int(cfg.model.get("horizon", 8)))
+    # several roots: each freshly rendered root is dropped as soon as its cache is written (holding them all
+    # beside load_caches' output doubled the peak: expert + two DAgger roots, 10.3 GB of caches, ran out of 24 GiB)
+    caches = [_root_cache(Path(r), cfg)[0] for r in roots]
+    return load_caches(caches, int(cfg.model.get("horizon", 8)))
 
 
 def _init_model(cfg: TrainConfig, model_cfg: FutureXConfig, device: torch.device) -> FutureX:
