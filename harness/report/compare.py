@@ -10,14 +10,16 @@ the differences say the candidate is worse. A candidate regresses if any check f
    over the pairs rejects "no drop" at ``GATE_DS_ALPHA`` (p <= alpha: regression). Exact
    (all 2^n sign patterns) up to 16 pairs. ``GATE_DS_MARGIN`` tolerates a drop of that size.
 3. **infractions**: for each kind of ``COUNT_KINDS``, the exact conditional Poisson test that
-   the candidate's pooled rate per km on the pairs is higher than the reference's; p-values
+   the candidate's pooled rate per km is higher than the reference's, pooled over every reference
+   route run on the candidate's routes (all the reference's seeds: rates need no pairing, and the
+   reference's extra km are what lets a gate of few seeds see a rare infraction); p-values
    Holm-adjusted over the kinds, regression when an adjusted p <= ``GATE_INFRACTION_ALPHA``;
 4. no candidate row crashed (``CRASH_STATUSES``: the leaderboard's agent / simulation crash
    strings, and the legacy ``Failed - planner ...`` / ``Failed - simulation ...`` ones).
 
 The false-alarm budget is 5 %, split Bonferroni-style between the DS test (4 %) and the
 infraction family (1 %); why a sign-flip test and not an interval: docs/statistics.md. The
-reference may hold more seeds than the candidate (only the pairs count); a candidate
+reference may hold more seeds than the candidate (only the pairs count for DS); a candidate
 (route, seed) that the reference lacks is bad input (``harness.report.paired.PairingError``).
 The paired 90 % interval of ΔDS is printed beside the checks for reading, not for deciding.
 """
@@ -118,9 +120,13 @@ def _ds_check(pairs: Sequence[Pair]) -> Check:
     return Check(what, ref_mean, cand_mean, p, GATE_DS_ALPHA, p > GATE_DS_ALPHA)
 
 
-def _infraction_checks(pairs: Sequence[Pair]) -> list[Check]:
-    km_ref, km_cand = math.fsum(km_driven(p.a) for p in pairs), math.fsum(km_driven(p.b) for p in pairs)
-    counts = [(sum(int(getattr(p.a, k)) for p in pairs), sum(int(getattr(p.b, k)) for p in pairs)) for k in COUNT_KINDS]
+def _infraction_checks(ref: Sequence[RouteRow], cand: Sequence[RouteRow]) -> list[Check]:
+    """Rates per km need no pairing: the reference's side is every reference route run on the candidate's
+    routes, on all its seeds (a reference of more seeds than the gate runs is more km, and more power)."""
+    routes = {r.route_id for r in cand}
+    ref = [r for r in ref if r.route_id in routes]
+    km_ref, km_cand = math.fsum(km_driven(r) for r in ref), math.fsum(km_driven(r) for r in cand)
+    counts = [(sum(int(getattr(r, k)) for r in ref), sum(int(getattr(r, k)) for r in cand)) for k in COUNT_KINDS]
     raw = [poisson_rate_comparison_pvalue(cr, km_ref, cc, km_cand, alternative="greater") for cr, cc in counts]
     undefined = [not math.isfinite(p) for p in raw]  # a side drove no km: a rate cannot be compared
     adjusted = holm([1.0 if bad else p for p, bad in zip(raw, undefined)])
@@ -129,7 +135,7 @@ def _infraction_checks(pairs: Sequence[Pair]) -> list[Check]:
         rate_ref = cr / km_ref if km_ref > 0 else math.nan
         rate_cand = cc / km_cand if km_cand > 0 else math.nan
         ok = not bad and p > GATE_INFRACTION_ALPHA
-        checks.append(Check(f"{kind} per km: Poisson p (one-sided, Holm)", rate_ref, rate_cand,
+        checks.append(Check(f"{kind}/km, ref. {len(ref)} runs: Poisson p (Holm)", rate_ref, rate_cand,
                             math.nan if bad else p, GATE_INFRACTION_ALPHA, ok))
     return checks
 
@@ -141,7 +147,7 @@ def compare_rows(ref: Sequence[RouteRow], cand: Sequence[RouteRow]) -> list[Chec
     checks = [Check("reference route runs missing from the candidate", expected, len(pairs), len(missing), 0,
                     not missing)]
     checks.append(_ds_check(pairs))
-    checks += _infraction_checks(pairs)
+    checks += _infraction_checks(ref, [p.b for p in pairs])
     crashed = [r for r in cand if is_crash(r.status)]
     checks.append(Check("candidate route runs crashed (agent / simulation)", 0, len(crashed), len(crashed), 0,
                         not crashed))
@@ -163,12 +169,12 @@ def ds_interval_line(ref: Sequence[RouteRow], cand: Sequence[RouteRow]) -> str:
 
 
 def format_checks(checks: Sequence[Check], only_failed: bool = False) -> str:
-    lines = [f"{'check':<56} {'reference':>10} {'candidate':>10} {'value':>8} {'limit':>6}  result"]
+    lines = [f"{'check':<58} {'reference':>10} {'candidate':>10} {'value':>8} {'limit':>6}  result"]
     for c in checks:
         if only_failed and c.ok:
             continue
         is_p = 0.0 < c.limit < 1.0  # a p-value against alpha, else a count against 0
         value = "n/a" if not math.isfinite(c.value) else f"{c.value:.4f}" if is_p else f"{c.value:.0f}"
-        lines.append(f"{c.what:<56} {c.reference:>10.2f} {c.candidate:>10.2f} {value:>8} {c.limit:>6.2f}  "
+        lines.append(f"{c.what:<58} {c.reference:>10.2f} {c.candidate:>10.2f} {value:>8} {c.limit:>6.2f}  "
                      f"{'ok' if c.ok else 'REGRESSED'}")
     return "\n".join(lines)

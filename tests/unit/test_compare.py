@@ -85,10 +85,10 @@ def test_one_red_light_in_six_runs_passes() -> None:
 
 
 def test_an_infraction_the_reference_also_commits_needs_more_to_bite() -> None:
-    # route c collides once per run in both: same rate, p = 1
+    # route c collides once per run in both: the same rate (2 events on 6 km against 4 on the reference's 12)
     assert _check(compare_rows(_ref(), _cand()), "collisions_vehicle").ok
-    # three per run on route c against one: 6 vs 2 events on equal km, P(X >= 6 | n 8, 1/2) = 37/256 -> passes;
-    # nine per run: 18 vs 2, P(X >= 18 | n 20, 1/2) = 211/2^20 = 2.0e-4, x 5 (Holm) = 1.0e-3 -> fails
+    # three per run on route c against one: 6 vs 4 events, the candidate's 6 of 18 km, P(X >= 6 | n 10, 1/3)
+    # = 0.077 -> passes; nine per run: 18 vs 4, P(X >= 18 | n 22, 1/3) = 1.2e-6, x 5 (Holm) -> fails
     cand = [replace(r, collisions_vehicle=3 * r.collisions_vehicle) for r in _cand()]
     assert _check(compare_rows(_ref(), cand), "collisions_vehicle").ok
     cand = [replace(r, collisions_vehicle=9 * r.collisions_vehicle) for r in _cand()]
@@ -96,10 +96,22 @@ def test_an_infraction_the_reference_also_commits_needs_more_to_bite() -> None:
 
 
 def test_infraction_p_values_are_holm_adjusted_over_the_kinds() -> None:
-    checks = [c for c in compare_rows(_ref(), _cand(red_light=1)) if "per km" in c.what]
-    assert [c.what.split(" ")[0] for c in checks] == list(COUNT_KINDS)
+    checks = [c for c in compare_rows(_ref(), _cand(red_light=1)) if "/km" in c.what]
+    assert [c.what.split("/")[0] for c in checks] == list(COUNT_KINDS)
     red = checks[0]
-    assert red.value == pytest.approx(min(1.0, len(COUNT_KINDS) * 0.5**6))  # P(X >= 6 | n 6, 1/2), Holm x 5
+    # 6 red lights, none in the reference, on the candidate's 6 of the 18 km: P(X >= 6 | n 6, 1/3), Holm x 5
+    assert red.value == pytest.approx(min(1.0, len(COUNT_KINDS) * (1 / 3) ** 6))
+
+
+def test_rates_pool_every_reference_seed_not_only_the_pairs() -> None:
+    ref = _ref(seeds=tuple(range(16)))  # 48 route runs, 48 km, no red light
+    cand = _cand()
+    for k in range(4):  # 4 red lights in the 6 paired runs
+        cand[k] = replace(cand[k], red_light=1)
+    red = _check(compare_rows(ref, cand), "red_light")
+    # on the 6 pairs alone: P(X >= 4 | n 4, 1/2) x 5 = 0.31, a pass; on all 48 reference km: (6/54)^4 x 5 = 7.6e-4
+    assert "ref. 48 runs" in red.what and red.reference == 0.0
+    assert not red.ok and red.value == pytest.approx(len(COUNT_KINDS) * (6 / 54) ** 4)
 
 
 @pytest.mark.parametrize("status", ["Failed - Agent crashed", "Failed - Simulation crashed",
