@@ -265,7 +265,7 @@ def _network_digests(suite_path: str) -> list[str]:
     """Digests of the network and polygon files a suite renders from ("missing: ..." where one is absent)."""
     try:
         suite = load_suite(episode_suite_path(suite_path))
-    except (OSError, ValueError) as exc:  # collected elsewhere: the path alone keys it
+    except (OSError, ValueError) as exc:  # neither recorded nor bundled: the suite's file name alone keys it
         return [f"unloadable: {type(exc).__name__}"]
     files = [Path(suite.network)] + ([Path(suite.poly)] if suite.poly else [])
     return [_file_digest(f) if f.is_file() else f"missing: {f}" for f in files]
@@ -281,15 +281,16 @@ def cache_key(episodes: Sequence[Path], horizon: int, seed: int, augment: bool =
     recipe = {"format": CACHE_FORMAT, "bev_version": BEV_VERSION, "bev": BevSpec().manifest(),
               "horizon": int(horizon), "seed": int(seed), "augment": bool(augment), "history_frames": HISTORY_FRAMES,
               "aug_lateral_m": AUG_LATERAL_M, "aug_yaw_rad": AUG_YAW_RAD}
-    networks: dict[str, list[str]] = {}
+    networks: dict[str, list[str]] = {}  # per recorded suite path, each computed once
     items = []
     for p in map(Path, episodes):
         recorded = str(load_meta(p).get("suite_path", ""))
-        suite_name = Path(recorded).name  # not the path: it names the clone that collected the episode
-        if suite_name not in networks:
-            networks[suite_name] = _network_digests(recorded)
-        items.append((f"{p.parent.name}/{p.name}", _file_digest(p), suite_name))
-    text = json.dumps({"recipe": recipe, "networks": networks, "episodes": items}, sort_keys=True)
+        if recorded not in networks:
+            networks[recorded] = _network_digests(recorded)
+        # the suite's file name, not its path (which names the clone that collected the episode), beside the
+        # digests of the networks it renders on (two suites of one name in different folders stay apart)
+        items.append((f"{p.parent.name}/{p.name}", _file_digest(p), Path(recorded).name, networks[recorded]))
+    text = json.dumps({"recipe": recipe, "episodes": items}, sort_keys=True)
     return hashlib.sha256(text.encode()).hexdigest()[:12]
 
 

@@ -170,10 +170,10 @@ def cached_arrays(cfg: TrainConfig) -> DatasetArrays:
         cache, data = _root_cache(Path(roots[0]), cfg)
         if data is not None:
             return data  # just rendered: no need to read it back
-        return load_caches([cache], int(cfg.model.get("horizon", 8)))
-    # several roots: each freshly rendered root is dropped as soon as its cache is written (holding them all
-    # beside load_caches' output doubled the peak: expert + two DAgger roots, 10.3 GB of caches, ran out of 24 GiB)
-    caches = [_root_cache(Path(r), cfg)[0] for r in roots]
+        caches = [cache]
+    else:  # each freshly rendered root is dropped once its cache is written (holding them all beside
+        # load_caches' output doubled the peak: expert + two DAgger roots, 10.3 GB of caches, ran out of 24 GiB)
+        caches = [_root_cache(Path(r), cfg)[0] for r in roots]
     return load_caches(caches, int(cfg.model.get("horizon", 8)))
 
 

@@ -253,6 +253,20 @@ def test_episode_of_an_unknown_suite_names_its_recorded_path() -> None:
 # ---------------------------------------------------------------- the cache key
 
 
+def test_cache_key_keeps_two_suites_of_one_file_name_apart(tmp_path: Path) -> None:
+    episodes = []
+    for k, folder in enumerate("ab"):
+        nets = tmp_path / folder / "networks"
+        nets.mkdir(parents=True)
+        for name in ("ci.yaml", "ci_town.net.xml", "ci_town.poly.xml"):
+            shutil.copy(CI_SUITE.parent / name, nets / name)
+        episodes.append(write_episode(tmp_path / "data", f"r{k}", north(), suite_path=nets / "ci.yaml"))
+    key = D.cache_key(episodes, 8, 0)
+    with open(tmp_path / "b" / "networks" / "ci_town.net.xml", "a") as f:
+        f.write("<!-- rebuilt -->\n")
+    assert D.cache_key(episodes, 8, 0) != key, "the second ci.yaml's network is in the key too"
+
+
 @pytest.fixture
 def root(tmp_path: Path) -> Path:
     write_episode(tmp_path, "r0", north())
