@@ -196,10 +196,12 @@ class Batcher:
 
     def _inputs(self, idx: np.ndarray, aug: np.ndarray | None) -> tuple[torch.Tensor, ...]:
         d = self.d
-        assert d.aug is not None
-        use_aug = aug if aug is not None else np.zeros(len(idx), bool)
-        packed = np.where(use_aug[:, None, None, None], d.aug.bev[idx], d.clean.bev[idx])  # [B, C/8, H, W]
-        tp = np.where(use_aug[:, None], d.aug.target_point[idx], d.clean.target_point[idx])  # [B, 2]
+        if aug is None:  # clean frames only: data without its augmented copy will do (the world stage drops it)
+            packed, tp = d.clean.bev[idx], d.clean.target_point[idx]  # [B, C/8, H, W], [B, 2]
+        else:
+            assert d.aug is not None
+            packed = np.where(aug[:, None, None, None], d.aug.bev[idx], d.clean.bev[idx])  # [B, C/8, H, W]
+            tp = np.where(aug[:, None], d.aug.target_point[idx], d.clean.target_point[idx])  # [B, 2]
         bev = torch.from_numpy(unpack_bev(packed, d.channels))  # uint8 [B, C, H, W]
         return (bev.to(self.device), torch.from_numpy(d.clean.speed[idx]).to(self.device),
                 torch.from_numpy(tp.astype(np.float32)).to(self.device),

@@ -227,6 +227,9 @@ def train_world(cfg: TrainConfig, quiet: bool = False) -> Path:
     data = cached_arrays(cfg)
     train_idx, val_idx = train_val_frames(cfg, data)  # the joint stage's split, so the same validation set
     extra = extra_root_mask(data, train_idx)  # [N_train] from a DAgger round
+    # only clean frames are encoded: drop the augmented copy before z is allocated (five roots' BEVs, 17.8 GB with
+    # the copy, beside z's 33 KB a frame would not fit 24 GiB)
+    data = dataclasses.replace(data, aug=None, labels_aug=None)
     t0 = time.perf_counter()
     lat = encode_frames(model, data, quiet=quiet)
     del data  # the BEVs are not needed again

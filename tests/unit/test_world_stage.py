@@ -80,3 +80,29 @@ def test_perception_weights_put_an_ltf_baselines_f_and_pi_under_a_fresh_world_mo
         world_stage_model(dataclasses.replace(cfg, perception_weights=str(tmp_path / "wide.pt")))
     with pytest.raises(ValueError, match="'stage: world' only"):
         TrainConfig(perception_weights="x.pt")
+
+
+def test_encoding_without_the_augmented_copy_gives_the_same_latents() -> None:
+    """train_world drops the augmented BEVs before encoding (memory); the clean inputs must not need them."""
+    import dataclasses
+
+    from policies.futurex.data import DatasetArrays, FrameInputs
+    from policies.futurex.world_stage import encode_frames
+
+    rng = np.random.default_rng(3)
+    n, h, channels = 12, CFG.bev_size, CFG.bev_channels
+
+    def frames() -> FrameInputs:
+        return FrameInputs(rng.integers(0, 256, (n, (channels + 7) // 8, h, h), dtype=np.uint8),
+                           rng.uniform(0, 8, n).astype(np.float32), rng.normal(size=(n, 2)).astype(np.float32),
+                           rng.integers(0, 3, n))
+
+    labels = rng.normal(size=(n, CFG.horizon, 3)).astype(np.float32)
+    data = DatasetArrays(frames(), frames(), labels, labels + 1, np.ones(n, bool), np.zeros(n, np.int32), ["s/r"],
+                         channels)
+    torch.manual_seed(0)
+    model = FutureX(CFG)
+    full = encode_frames(model, data, batch_size=5, quiet=True)
+    clean = encode_frames(model, dataclasses.replace(data, aug=None, labels_aug=None), batch_size=5, quiet=True)
+    assert torch.equal(full.z, clean.z) and torch.equal(full.w, clean.w)
+    assert not torch.equal(full.z[0], torch.zeros_like(full.z[0]))
