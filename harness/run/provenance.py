@@ -50,18 +50,30 @@ def file_digest(path: Path | str | None) -> str:
     return _digest_cached(str(p.resolve()), st.st_size, st.st_mtime_ns)
 
 
-@functools.lru_cache(maxsize=1)
-def harness_commit() -> str:
-    """The git commit of this harness's source tree, ``+dirty`` when tracked files changed; else "unknown"."""
-    root = Path(__file__).resolve().parents[2]
+# What decides a run besides its digested inputs (suite, network, weights): the code. A commit that adds only
+# results or weights keeps the commit runs record, so a table resumed across such commits keeps its rows.
+SOURCE_PATHS = ("harness", "policies", "benchmarks", "pyproject.toml", ":(exclude)policies/futurex/weights")
+
+
+def source_commit(root: Path) -> str:
+    """The last git commit of the checkout at ``root`` that changed its source (``SOURCE_PATHS``), ``+dirty``
+    when tracked source files changed since; "unknown" outside a checkout."""
+    def git(*args: str) -> str:
+        return subprocess.run(["git", "-C", str(root), *args], capture_output=True, text=True, timeout=10,
+                              check=True).stdout.strip()
+
     try:
-        head = subprocess.run(["git", "-C", str(root), "rev-parse", "HEAD"], capture_output=True, text=True,
-                              timeout=10, check=True).stdout.strip()
-        dirty = subprocess.run(["git", "-C", str(root), "status", "--porcelain", "--untracked-files=no"],
-                               capture_output=True, text=True, timeout=10, check=True).stdout.strip()
+        head = git("log", "-1", "--format=%H", "--", *SOURCE_PATHS) or git("rev-parse", "HEAD")
+        dirty = git("status", "--porcelain", "--untracked-files=no", "--", *SOURCE_PATHS)
     except (OSError, subprocess.SubprocessError):
         return UNKNOWN_COMMIT
     return f"{head}+dirty" if dirty else head
+
+
+@functools.lru_cache(maxsize=1)
+def harness_commit() -> str:
+    """This harness's source commit (``source_commit`` of its checkout), "unknown" outside one."""
+    return source_commit(Path(__file__).resolve().parents[2])
 
 
 def policy_weights(policy: Any) -> str:

@@ -72,3 +72,34 @@ def test_config_hash_covers_suite_network_kwargs_weights_and_commit() -> None:
     assert d["weights_digest"] == "cafe" and d["harness_commit"] == harness_commit()
     assert config_hash(_job(0)) != config_hash(_job(0, weights_digest="cafe"))
     assert config_hash(_job(0)) == config_hash(_job(1))  # the seed is the row's own column, not configuration
+
+
+def test_a_commit_of_results_only_keeps_the_source_commit_rows_record(tmp_path: Path) -> None:
+    """Rows record the last commit that changed the source, so committing a table's results or new weights
+    mid-way does not make ``--resume`` refuse its own rows; a source edit does change it (``+dirty``)."""
+    import subprocess
+
+    from harness.run.provenance import source_commit
+
+    def git(*args: str) -> str:
+        return subprocess.run(["git", "-C", str(tmp_path), *args], capture_output=True, text=True,
+                              check=True).stdout.strip()
+
+    git("init", "-q")
+    git("config", "user.email", "t@t")
+    git("config", "user.name", "t")
+    (tmp_path / "harness").mkdir()
+    (tmp_path / "harness" / "a.py").write_text("x = 1\n")
+    git("add", "-A")
+    git("commit", "-qm", "source")
+    code = git("rev-parse", "HEAD")
+    (tmp_path / "results").mkdir()
+    (tmp_path / "results" / "routes.csv").write_text("a\n")
+    git("add", "-A")
+    git("commit", "-qm", "results")
+    assert git("rev-parse", "HEAD") != code and source_commit(tmp_path) == code
+    (tmp_path / "results" / "routes.csv").write_text("a\nb\n")  # a table being written: not a source change
+    assert source_commit(tmp_path) == code
+    (tmp_path / "harness" / "a.py").write_text("x = 2\n")
+    assert source_commit(tmp_path) == f"{code}+dirty"
+    assert source_commit(tmp_path / "nowhere") == "unknown"
