@@ -4,13 +4,14 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import subprocess
 from pathlib import Path
 
 import pytest
 
 from harness.report.rows import RouteRow, append_route_row
 from harness.run.jobs import RouteJob, config_digests, config_hash
-from harness.run.provenance import file_digest, harness_commit, kwargs_text
+from harness.run.provenance import file_digest, harness_commit, kwargs_text, source_commit
 from harness.run.runner import ResumeMismatch, pending_jobs
 from harness.suite import resolve_suite_path
 
@@ -77,10 +78,6 @@ def test_config_hash_covers_suite_network_kwargs_weights_and_commit() -> None:
 def test_a_commit_of_results_only_keeps_the_source_commit_rows_record(tmp_path: Path) -> None:
     """Rows record the last commit that changed the source, so committing a table's results or new weights
     mid-way does not make ``--resume`` refuse its own rows; a source edit does change it (``+dirty``)."""
-    import subprocess
-
-    from harness.run.provenance import source_commit
-
     def git(*args: str) -> str:
         return subprocess.run(["git", "-C", str(tmp_path), *args], capture_output=True, text=True,
                               check=True).stdout.strip()

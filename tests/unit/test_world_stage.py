@@ -2,14 +2,25 @@
 
 from __future__ import annotations
 
+import dataclasses
 from pathlib import Path
 
 import numpy as np
+import pytest
 import torch
 
+from policies.futurex.data import DatasetArrays, FrameInputs
 from policies.futurex.model import FutureX, FutureXConfig
+from policies.futurex.policy import save_checkpoint
 from policies.futurex.train import TrainConfig
-from policies.futurex.world_stage import FrozenLatents, WorldObjective, target_variances, trainable_parameters
+from policies.futurex.world_stage import (
+    FrozenLatents,
+    WorldObjective,
+    encode_frames,
+    target_variances,
+    trainable_parameters,
+    world_stage_model,
+)
 
 CFG = FutureXConfig(token_dim=32, grid=2, enc_widths=(8, 16), n_heads=2)
 
@@ -58,12 +69,6 @@ def test_validation_scores_copy_against_the_frames_k_segments_later() -> None:
 
 
 def test_perception_weights_put_an_ltf_baselines_f_and_pi_under_a_fresh_world_model(tmp_path: Path) -> None:
-    import dataclasses
-
-    import pytest
-
-    from policies.futurex.policy import save_checkpoint
-    from policies.futurex.world_stage import world_stage_model
 
     ltf = FutureX(dataclasses.replace(CFG, world_model=False))
     save_checkpoint(tmp_path / "ltf.pt", ltf)
@@ -84,11 +89,6 @@ def test_perception_weights_put_an_ltf_baselines_f_and_pi_under_a_fresh_world_mo
 
 def test_encoding_without_the_augmented_copy_gives_the_same_latents() -> None:
     """train_world drops the augmented BEVs before encoding (memory); the clean inputs must not need them."""
-    import dataclasses
-
-    from policies.futurex.data import DatasetArrays, FrameInputs
-    from policies.futurex.world_stage import encode_frames
-
     rng = np.random.default_rng(3)
     n, h, channels = 12, CFG.bev_size, CFG.bev_channels
 
