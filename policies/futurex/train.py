@@ -73,6 +73,9 @@ class TrainConfig:
     perception_weights: str = ""  # world stage only: take the frozen f and π from this checkpoint (FutureX or ltf)
     stage: str = "joint"  # "joint": every module together (this file) | "world": f and π frozen from init_weights,
     #                       W, E_traj, S, G on the frozen encoder's own latents (policies/futurex/world_stage.py)
+    world_augment: bool = False  # world stage: S and G also train on the shifted/rotated copy (augment_share of the
+    #                              samples; L_lat on clean rows only) and the shipped epoch is the best on clean and
+    #                              augmented validation frames alike (policies/futurex/world_stage.py)
 
     def __post_init__(self) -> None:
         if self.kind not in ("futurex", "ltf"):
@@ -92,6 +95,9 @@ class TrainConfig:
                 raise ValueError(f"train config field {key!r} must be one of {allowed}, got {getattr(self, key)!r}")
         if self.perception_weights and self.stage != "world":
             raise ValueError("train config field 'perception_weights' is for 'stage: world' only")
+        if self.world_augment and self.stage != "world":
+            raise ValueError("train config field 'world_augment' is for 'stage: world' only (the joint stage always "
+                             "augments augment_share of its samples)")
         if not 0.0 <= self.ema_decay < 1.0:
             raise ValueError(f"train config field 'ema_decay' must be in [0, 1), got {self.ema_decay!r}")
 
@@ -112,6 +118,7 @@ def load_train_config(path: Path | None, overrides: dict[str, Any] | None = None
 
 
 _CACHE_FRAME_KEYS = ("bev", "speed", "tp", "cmd", "bev_a", "tp_a", "lab", "lab_a")  # per-frame arrays of a cache
+_AUG_KEYS = ("bev_a", "tp_a", "lab_a")  # the shifted/rotated copy's arrays among them
 
 
 def _root_cache(root: Path, cfg: TrainConfig) -> tuple[Path, DatasetArrays | None]:
@@ -120,11 +127,12 @@ def _root_cache(root: Path, cfg: TrainConfig) -> tuple[Path, DatasetArrays | Non
     return root_cache(root, int(cfg.model.get("horizon", 8)), cfg.seed)
 
 
-def load_caches(caches: list[Path], horizon: int) -> DatasetArrays:
+def load_caches(caches: list[Path], horizon: int, augmented: bool = True) -> DatasetArrays:
     """Dataset caches (one per root) as one dataset, in order; episode indices are offset and
     ``episode_root`` says which cache each episode came from. Reads one array of one file at a
     time into preallocated outputs, so memory peaks at the result plus one root's largest array
-    (the 5.8 GB autopilot cache is never held twice)."""
+    (the 5.8 GB autopilot cache is never held twice). ``augmented=False`` never reads the shifted/rotated
+    copy (``aug`` and ``labels_aug`` are None): half the BEV bytes, for the world stage's clean encoding."""
     files = [np.load(c, allow_pickle=False) for c in caches]
     try:
         channels = {int(f["channels"]) for f in files}
@@ -146,7 +154,7 @@ def load_caches(caches: list[Path], horizon: int) -> DatasetArrays:
                 o += k
             return out
 
-        frame = {k: cat(k) for k in _CACHE_FRAME_KEYS}
+        frame = {k: cat(k) for k in _CACHE_FRAME_KEYS if augmented or k not in _AUG_KEYS}
         keys = [[str(k) for k in f["route_key"]] for f in files]
         offsets = np.cumsum([0] + [len(k) for k in keys[:-1]])
         episode = np.concatenate([e + o for e, o in zip(episodes, offsets)]).astype(np.int32)
@@ -157,10 +165,35 @@ def load_caches(caches: list[Path], horizon: int) -> DatasetArrays:
             f.close()
     return DatasetArrays(
         FrameInputs(frame["bev"], frame["speed"], frame["tp"], frame["cmd"]),
-        FrameInputs(frame["bev_a"], frame["speed"], frame["tp_a"], frame["cmd"]),
-        frame["lab"], frame["lab_a"], valid_frames(episode, horizon) & label_ok, episode,
+        FrameInputs(frame["bev_a"], frame["speed"], frame["tp_a"], frame["cmd"]) if augmented else None,
+        frame["lab"], frame["lab_a"] if augmented else None, valid_frames(episode, horizon) & label_ok, episode,
         [k for ks in keys for k in ks], channels.pop(), label_ok,
         np.concatenate([np.full(len(k), i, np.int32) for i, k in enumerate(keys)]))
+
+
+def cache_files(cfg: TrainConfig) -> list[Path]:
+    """The cache file of ``data_root`` and of every ``extra_data_roots`` entry, in order, each rendered first if
+    missing (and dropped once written)."""
+    return [_root_cache(Path(r), cfg)[0] for r in (cfg.data_root, *cfg.extra_data_roots)]
+
+
+def load_augmented_rows(caches: list[Path], rows: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The shifted/rotated copy of frames ``rows`` (int [A] ascending, indices into ``load_caches(caches)``'s
+    frames): packed BEVs uint8 [A, C/8, H, W], target points float32 [A, 2] and labels float32 [A, T, 3] in the
+    augmented frame. One root at a time, so memory peaks at the result plus one root's copy."""
+    parts: dict[str, list[np.ndarray]] = {k: [] for k in _AUG_KEYS}
+    offset = 0
+    for c in caches:
+        with np.load(c, allow_pickle=False) as f:
+            n = len(f["episode"])
+            local = rows[(rows >= offset) & (rows < offset + n)] - offset
+            for k in _AUG_KEYS:
+                parts[k].append(np.asarray(f[k][local]))
+        offset += n
+    bev, tp, lab = (np.concatenate(parts[k]) for k in _AUG_KEYS)
+    if len(bev) != len(rows):
+        raise ValueError(f"augmented rows reach frame {int(rows.max())}, but the caches hold {offset} frames")
+    return bev, tp, lab
 
 
 def cached_arrays(cfg: TrainConfig) -> DatasetArrays:
@@ -173,7 +206,7 @@ def cached_arrays(cfg: TrainConfig) -> DatasetArrays:
         caches = [cache]
     else:  # each freshly rendered root is dropped once its cache is written (holding them all beside
         # load_caches' output doubled the peak: expert + two DAgger roots, 10.3 GB of caches, ran out of 24 GiB)
-        caches = [_root_cache(Path(r), cfg)[0] for r in roots]
+        caches = cache_files(cfg)
     return load_caches(caches, int(cfg.model.get("horizon", 8)))
 
 
@@ -537,12 +570,12 @@ def train(cfg: TrainConfig, resume: bool = False) -> Path:
     return ship_best(cfg, rows)
 
 
-def ship_best(cfg: TrainConfig, rows: list[dict[str, float]]) -> Path:
+def ship_best(cfg: TrainConfig, rows: list[dict[str, float]], key: str | None = None) -> Path:
     """Copy the epoch checkpoint with the lowest validation L1 of the answer the policy drives
-    with (w_ref for FutureX, w for ltf) to weights_dir/<name>.pt (+ .json)."""
+    with (``key``; by default w_ref for FutureX, w for ltf) to weights_dir/<name>.pt (+ .json)."""
     import shutil
 
-    key = "val_l1_wref" if cfg.kind == "futurex" else "val_l1_w"
+    key = key or ("val_l1_wref" if cfg.kind == "futurex" else "val_l1_w")
     best = min(rows, key=lambda r: r[key])
     src = Path(cfg.out_dir) / f"{cfg.name}_epoch{int(best['epoch'])}.pt"
     shipped = Path(cfg.weights_dir) / f"{cfg.name}.pt"

@@ -13,7 +13,13 @@ What this stage does, from ``init_weights`` (a joint-stage FutureX checkpoint), 
 
 1. Encodes every frame of the data once with the frozen encoder (eval mode, as a planning call does):
    Z [N, L, C], and π's plan w = π(z⁰) [N, T, 3]. The BEV never goes through the CNN again, so an epoch costs
-   seconds, not minutes. Frames are the clean ones (no shift augmentation: f and π are not trained here).
+   seconds, not minutes. With ``world_augment`` it also encodes the shifted/rotated copy (±1 m, ±10°, the joint
+   stage's augmentation) of every training and validation frame: Z_aug, w_aug and the labels in that frame.
+   Why: π was trained on both copies and has learnt to steer back to the lane from an offset; an S trained on
+   clean frames only never sees such a state and undoes the recovery (futurex2_k2_on_ltf2_dagger2 on augmented
+   frames: w_ref's lateral error at +0.5 s 0.44 m vs w's 0.29 m, on clean ones 0.04 vs 0.17), and in closed loop,
+   where the ego is always a little off the expert's path, it swung wide in right turns into the oncoming lane
+   (``results/diagnosis/futurex_all_oncoming_lane.md``).
 2. Trains, per batch of valid frames i with targets ẑ^(k) = Z[i + k·N]:
    - L_lat = (1/K) Σ_k ||W-rollout on w_gt − ẑ^(k)||² / V_k (``latent_nmse``; V_k the training targets' exact
      total variance): W learns the future the expert's motion produced (``latent_plan: w_gt`` of the joint
@@ -23,8 +29,12 @@ What this stage does, from ``init_weights`` (a joint-stage FutureX checkpoint), 
      e_ref = L1(w + S(z⁰, rollout on w; w), w_gt), L_traj = mean(g·e_ref) + β·mean(e_ref) (β =
      ``refine_all_weight``; π is frozen, so this is the decoupled form), g = 1[r > α];
    - L_auto = BCE(G(z⁰), g), G on the frozen z⁰.
+   With ``world_augment`` a share ``augment_share`` of the samples takes z⁰, w and w_gt from the augmented copy;
+   those rows count in L_traj and L_auto, not in L_lat (their future latents are the clean frames', seen from
+   where the expert really was).
 3. Validates on the held-out routes of the joint stage's split (same seed, same routes) and ships the epoch
-   with the lowest val_l1_wref, as the joint stage does (``train.ship_best``).
+   with the lowest val_l1_wref, as the joint stage does (``train.ship_best``); with ``world_augment`` the lowest
+   val_l1_wref_mix, the mean of the clean and the augmented validation frames' (each metric also as ``*_aug``).
 
 Not resumable: an interrupted stage starts again (it takes minutes); ``--resume`` is accepted and ignored.
 """
@@ -40,16 +50,17 @@ from typing import Any
 import numpy as np
 import torch
 
-from policies.futurex.data import DatasetArrays
+from policies.futurex.data import DatasetArrays, FrameInputs, unpack_bev
 from policies.futurex.losses import auto_loss, improvement_ratio, latent_nmse, pose_weight_tensor, traj_l1
 from policies.futurex.model import THINK_THRESHOLD, FutureX, FutureXConfig
 from policies.futurex.policy import load_checkpoint, save_checkpoint
 from policies.futurex.train import (
-    Batcher,
     TrainConfig,
-    cached_arrays,
+    cache_files,
     epoch_samples,
     extra_root_mask,
+    load_augmented_rows,
+    load_caches,
     plot_curves,
     ship_best,
     train_val_frames,
@@ -61,30 +72,49 @@ TRAINED = ("traj_encoder", "world", "summarizer", "switch")  # the modules this 
 
 @dataclasses.dataclass
 class FrozenLatents:
-    """The frozen encoder's latents of every frame and π's plans on them (float32, CPU)."""
+    """The frozen encoder's latents of every frame and π's plans on them (float32, CPU); with the augmented copy
+    of some frames (``world_augment``) its latents, plans and labels too."""
 
     z: torch.Tensor  # [N, L, C] f(x_i), clean frames
     w: torch.Tensor  # [N, T, 3] π(z_i)
     w_gt: torch.Tensor  # [N, T, 3] the expert's future, clean ego frame
+    aug_row: np.ndarray | None = None  # int64 [N]: row of frame i in z_aug, -1 for a frame without its copy
+    z_aug: torch.Tensor | None = None  # [A, L, C] f of the shifted/rotated copy
+    w_aug: torch.Tensor | None = None  # [A, T, 3] π on it
+    w_gt_aug: torch.Tensor | None = None  # [A, T, 3] the expert's future in the shifted/rotated ego frame
+
+    def with_augmented(self, rows: np.ndarray, z: torch.Tensor, w: torch.Tensor, w_gt: torch.Tensor) -> FrozenLatents:
+        """These latents plus the augmented copy of frames ``rows`` (int [A]) as z [A, L, C], w and w_gt [A, T, 3]."""
+        aug_row = np.full(len(self.z), -1, np.int64)
+        aug_row[rows] = np.arange(len(rows))
+        return dataclasses.replace(self, aug_row=aug_row, z_aug=z, w_aug=w, w_gt_aug=w_gt)
 
 
 @torch.no_grad()
-def encode_frames(model: FutureX, data: DatasetArrays, batch_size: int = 128, quiet: bool = False) -> FrozenLatents:
-    """Z and π's plans for all N frames (eval mode: the planner's own forward)."""
+def encode_inputs(model: FutureX, inputs: FrameInputs, channels: int, batch_size: int = 128, quiet: bool = False,
+                  desc: str = "encode frames") -> tuple[torch.Tensor, torch.Tensor]:
+    """(z [N, L, C], π's plan w [N, T, 3]) of N frames' inputs (eval mode: the planner's own forward)."""
     from tqdm import tqdm
 
     model.eval()
-    n = len(data.valid)
+    n = len(inputs.speed)
     cfg = model.cfg
     z = torch.empty((n, cfg.grid * cfg.grid + 1, cfg.token_dim))  # [N, L, C]
     w = torch.empty((n, cfg.horizon, 3))  # [N, T, 3]
-    batcher = Batcher(data, cfg.seg_len, cfg.segments, torch.device("cpu"))
-    for a in tqdm(range(0, n, batch_size), desc="encode frames", unit="batch", file=sys.stderr, disable=quiet,
-                  mininterval=5):
-        idx = np.arange(a, min(a + batch_size, n))
-        zb = model.encode(*batcher.clean_inputs(idx))  # [B, L, C]
-        z[idx] = zb
-        w[idx] = model.policy(zb)
+    for a in tqdm(range(0, n, batch_size), desc=desc, unit="batch", file=sys.stderr, disable=quiet, mininterval=5):
+        sl = slice(a, min(a + batch_size, n))
+        zb = model.encode(torch.from_numpy(unpack_bev(inputs.bev[sl], channels)),  # uint8 [B, C, H, W]
+                          torch.from_numpy(np.asarray(inputs.speed[sl], np.float32)),
+                          torch.from_numpy(np.asarray(inputs.target_point[sl], np.float32)),
+                          torch.from_numpy(np.asarray(inputs.command[sl], np.int64)))  # [B, L, C]
+        z[sl] = zb
+        w[sl] = model.policy(zb)
+    return z, w
+
+
+def encode_frames(model: FutureX, data: DatasetArrays, batch_size: int = 128, quiet: bool = False) -> FrozenLatents:
+    """Z and π's plans for all N clean frames."""
+    z, w = encode_inputs(model, data.clean, data.channels, batch_size, quiet)
     return FrozenLatents(z, w, torch.from_numpy(np.asarray(data.labels_clean, np.float32)))
 
 
@@ -115,17 +145,33 @@ class WorldObjective:
         self.total_var = total_var  # [K]
         self.pose_weights = pose_weight_tensor(cfg.pose_weights, model.cfg.horizon)  # [T] or None
 
-    def batch(self, lat: FrozenLatents, idx: np.ndarray) -> dict[str, Any]:
+    def batch(self, lat: FrozenLatents, idx: np.ndarray, use_aug: np.ndarray | None = None) -> dict[str, Any]:
+        """Frames ``idx`` [B]; rows where ``use_aug`` (bool [B]) take z⁰, w and w_gt from the augmented copy
+        (every such frame must have one). ``clean`` [B] marks the rows L_lat scores."""
         n = self.model.cfg.seg_len
         t = torch.from_numpy(idx)
-        return {"z0": lat.z[t], "w": lat.w[t], "w_gt": lat.w_gt[t],
-                "targets": [lat.z[t + (k + 1) * n] for k in range(self.model.cfg.segments)]}
+        b = {"z0": lat.z[t], "w": lat.w[t], "w_gt": lat.w_gt[t], "clean": torch.ones(len(idx), dtype=torch.bool),
+             "targets": [lat.z[t + (k + 1) * n] for k in range(self.model.cfg.segments)]}
+        if use_aug is not None and use_aug.any():
+            assert lat.aug_row is not None and lat.z_aug is not None
+            assert lat.w_aug is not None and lat.w_gt_aug is not None
+            rows = lat.aug_row[idx[use_aug]]
+            if (rows < 0).any():
+                raise ValueError(f"frames {idx[use_aug][rows < 0][:5].tolist()} have no augmented copy")
+            mask, r = torch.from_numpy(use_aug), torch.from_numpy(rows)
+            b["z0"] = lat.z[t].index_put((mask,), lat.z_aug[r])  # [B, L, C]
+            b["w"] = lat.w[t].index_put((mask,), lat.w_aug[r])  # [B, T, 3]
+            b["w_gt"] = lat.w_gt[t].index_put((mask,), lat.w_gt_aug[r])  # [B, T, 3]
+            b["clean"] = ~mask
+        return b
 
     def forward(self, b: dict[str, Any]) -> dict[str, Any]:
-        """Rollouts on w_gt (for L_lat) and on w (S's input, detached), the refined plan and the switch logit."""
+        """Rollouts on w_gt of the clean rows (for L_lat) and on w (S's input, detached), the refined plan and the
+        switch logit."""
         m = self.model
         assert m.summarizer is not None and m.switch is not None
-        on_gt = m.rollout(b["z0"], b["w_gt"])  # K × [B, L, C]
+        clean = b["clean"]
+        on_gt = m.rollout(b["z0"][clean], b["w_gt"][clean]) if bool(clean.any()) else []  # K × [B_clean, L, C]
         with torch.no_grad():
             on_w = m.rollout(b["z0"], b["w"])  # K × [B, L, C]
         w_ref = b["w"] + m.summarizer([b["z0"], *on_w], b["w"])  # [B, T, 3]
@@ -138,7 +184,9 @@ class WorldObjective:
         e_ref = traj_l1(out["w_ref"], b["w_gt"], self.pose_weights)  # [B]
         g = (improvement_ratio(e_init, e_ref) > cfg.alpha).float()  # [B]
         l_traj = (g * e_ref).mean() + cfg.refine_all_weight * e_ref.mean()
-        l_lat = latent_nmse(out["on_gt"], b["targets"], self.total_var)
+        clean = b["clean"]
+        l_lat = (latent_nmse(out["on_gt"], [t[clean] for t in b["targets"]], self.total_var) if bool(clean.any())
+                 else torch.zeros(()))
         l_auto = auto_loss(out["d_logit"], g)
         total = l_traj + cfg.lambda_lat * l_lat + 0.1 * l_auto  # λ2 = 0.1 (SPEC §10)
         return total, {"total": float(total.detach()), "traj": float(l_traj.detach()), "lat": float(l_lat.detach()),
@@ -149,13 +197,24 @@ class WorldObjective:
     def validate(self, lat: FrozenLatents, idx: np.ndarray) -> dict[str, float]:
         """Held-out metrics: trajectory L1 (poses alike, as the joint stage's validation), the switch, and the
         imagination error of the rollout on w (what a thinking call makes) against copying z⁰, both scored on
-        the deployed encoder's own future latents and divided by the targets' total variance."""
+        the deployed encoder's own future latents and divided by the targets' total variance. With the
+        augmented copy, the trajectory and switch metrics of the copy as ``*_aug`` and ``val_l1_wref_mix``,
+        the mean of val_l1_wref and val_l1_wref_aug."""
+        row = self._validate(lat, idx, aug=False)
+        if lat.aug_row is not None:
+            aug = self._validate(lat, idx, aug=True)
+            row |= {f"{k}_aug": v for k, v in aug.items()}
+            row["val_l1_wref_mix"] = 0.5 * (row["val_l1_wref"] + row["val_l1_wref_aug"])
+        return row
+
+    def _validate(self, lat: FrozenLatents, idx: np.ndarray, aug: bool) -> dict[str, float]:
         cfg, m = self.cfg, self.model
         m.eval()
-        k_segs = m.cfg.segments
+        k_segs = 0 if aug else m.cfg.segments  # latents are scored on clean frames only
         sums: dict[str, float] = {}
         for a in range(0, len(idx), cfg.batch_size):
-            b = self.batch(lat, idx[a:a + cfg.batch_size])
+            bi = idx[a:a + cfg.batch_size]
+            b = self.batch(lat, bi, np.ones(len(bi), bool) if aug else None)
             out = self.forward(b)
             e_init, e_ref = traj_l1(b["w"], b["w_gt"]), traj_l1(out["w_ref"], b["w_gt"])  # [B]
             g = (improvement_ratio(e_init, e_ref) > cfg.alpha).float()
@@ -173,6 +232,8 @@ class WorldObjective:
         m.train()
         n = max(len(idx), 1)
         row = {key: v / n for key, v in sums.items() if not key.startswith("val_sse_")}
+        if not k_segs:
+            return row
         var = target_variances(lat, idx, m.cfg.seg_len, k_segs)
         for k in range(k_segs):
             for what in ("rollout", "rollout_wgt", "copy"):
@@ -224,17 +285,27 @@ def train_world(cfg: TrainConfig, quiet: bool = False) -> Path:
     rng = np.random.default_rng(cfg.seed)
     torch.set_num_threads(cfg.threads)
     model, model_cfg, init_manifest = world_stage_model(cfg)
-    data = cached_arrays(cfg)
+    caches = cache_files(cfg)
+    # the clean copy only (five roots' BEVs are 17.8 GB with the augmented one, which beside z's 33 KB a frame would
+    # not fit 24 GiB); the augmented copy of the frames trained and validated on is read afterwards
+    data = load_caches(caches, int(model_cfg.horizon), augmented=False)
     train_idx, val_idx = train_val_frames(cfg, data)  # the joint stage's split, so the same validation set
     extra = extra_root_mask(data, train_idx)  # [N_train] from a DAgger round
-    # only clean frames are encoded: drop the augmented copy before z is allocated (five roots' BEVs, 17.8 GB with
-    # the copy, beside z's 33 KB a frame would not fit 24 GiB)
-    data = dataclasses.replace(data, aug=None, labels_aug=None)
     t0 = time.perf_counter()
     lat = encode_frames(model, data, quiet=quiet)
+    speed, command, channels = data.clean.speed, data.clean.command, data.channels
     del data  # the BEVs are not needed again
-    print(f"{cfg.name}: encoded {len(lat.z)} frames in {time.perf_counter() - t0:.0f} s; {len(train_idx)} train "
-          f"({int(extra.sum())} from extra roots) / {len(val_idx)} val samples", file=sys.stderr)
+    if cfg.world_augment:
+        copied = np.union1d(train_idx, val_idx)  # [A] ascending
+        bev_a, tp_a, lab_a = load_augmented_rows(caches, copied)
+        z_a, w_a = encode_inputs(model, FrameInputs(bev_a, speed[copied], tp_a, command[copied]), channels,
+                                 quiet=quiet, desc="encode augmented frames")
+        del bev_a
+        lat = lat.with_augmented(copied, z_a, w_a, torch.from_numpy(np.asarray(lab_a, np.float32)))
+    copies = 0 if lat.z_aug is None else len(lat.z_aug)
+    print(f"{cfg.name}: encoded {len(lat.z)} frames" + (f" and {copies} augmented copies" if copies else "") +
+          f" in {time.perf_counter() - t0:.0f} s; {len(train_idx)} train ({int(extra.sum())} from extra roots) / "
+          f"{len(val_idx)} val samples", file=sys.stderr)
     params = trainable_parameters(model)
     model.train()
     objective = WorldObjective(cfg, model, target_variances(lat, train_idx, model_cfg.seg_len, model_cfg.segments))
@@ -248,10 +319,12 @@ def train_world(cfg: TrainConfig, quiet: bool = False) -> Path:
     t0 = time.perf_counter()
     for epoch in range(1, cfg.epochs + 1):
         perm = epoch_samples(cfg, rng, train_idx, extra)
+        use_aug = rng.random(len(perm)) < cfg.augment_share if cfg.world_augment else None  # bool [S]
         sums: dict[str, float] = {}
         steps = 0
         for a in range(0, len(perm) - cfg.batch_size + 1, cfg.batch_size):
-            loss, parts = objective.loss(objective.batch(lat, perm[a:a + cfg.batch_size]))
+            sl = slice(a, a + cfg.batch_size)
+            loss, parts = objective.loss(objective.batch(lat, perm[sl], None if use_aug is None else use_aug[sl]))
             opt.zero_grad(set_to_none=True)
             loss.backward()
             torch.nn.utils.clip_grad_norm_(params, 5.0)
@@ -276,5 +349,5 @@ def train_world(cfg: TrainConfig, quiet: bool = False) -> Path:
               file=sys.stderr)
         if minutes > cfg.max_minutes:
             break
-    return ship_best(cfg, rows[1:])
+    return ship_best(cfg, rows[1:], "val_l1_wref_mix" if cfg.world_augment else None)
 

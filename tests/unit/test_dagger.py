@@ -9,7 +9,7 @@ import pytest
 
 from harness.run.dagger import HandoverSchedule, expert_drives, expert_steps
 from policies.futurex.data import label_ok_frames
-from policies.futurex.train import load_caches
+from policies.futurex.train import load_augmented_rows, load_caches
 
 
 def test_learner_drives_first_then_the_expert_for_expert_s() -> None:
@@ -80,6 +80,28 @@ def test_caches_of_several_roots_load_as_one_dataset_with_episodes_kept_apart(tm
     assert c.episode_root is not None and c.episode_root.tolist() == [0, 0, 1]
     # 8 later frames needed: frames 0, 1 of each 10-frame episode; frame 1 of the DAgger one has no label
     assert np.flatnonzero(c.valid).tolist() == [0, 1, 12]
+
+
+def test_caches_read_without_the_augmented_copy_hold_the_same_clean_frames_and_rows_of_the_copy_come_apart(
+        tmp_path: Path) -> None:
+    a = _cache(tmp_path / "a.npz", [10, 2], 0)
+    b = _cache(tmp_path / "b.npz", [10], 10)
+    with np.load(b) as f:  # make the copy tell its frames apart: frame i of root b has bev_a = i + 1
+        arrays = {k: f[k] for k in f.files}
+    arrays["bev_a"] = np.broadcast_to(np.arange(1, 11, dtype=np.uint8)[:, None, None, None], (10, 2, 4, 4)).copy()
+    arrays["lab_a"] = np.arange(10 * 8 * 3, dtype=np.float32).reshape(10, 8, 3)
+    np.savez(b, **arrays)
+    full, clean = load_caches([a, b], horizon=8), load_caches([a, b], horizon=8, augmented=False)
+    assert clean.aug is None and clean.labels_aug is None
+    assert np.array_equal(full.clean.bev, clean.clean.bev) and np.array_equal(full.valid, clean.valid)
+    assert np.array_equal(full.labels_clean, clean.labels_clean) and full.route_key == clean.route_key
+    rows = np.array([3, 12, 15, 21])  # root a's frame 3, root b's frames 0, 3, 9
+    bev_a, tp_a, lab_a = load_augmented_rows([a, b], rows)
+    assert full.aug is not None and full.labels_aug is not None
+    assert np.array_equal(bev_a, full.aug.bev[rows]) and np.array_equal(lab_a, full.labels_aug[rows])
+    assert bev_a[1:, 0, 0, 0].tolist() == [1, 4, 10] and tp_a.shape == (4, 2)
+    with pytest.raises(ValueError, match="caches hold 22 frames"):
+        load_augmented_rows([a, b], np.array([3, 22]))
 
 
 @pytest.mark.parametrize("learner_s", ["5,2", "3", "a,b"])

@@ -106,3 +106,51 @@ def test_encoding_without_the_augmented_copy_gives_the_same_latents() -> None:
     clean = encode_frames(model, dataclasses.replace(data, aug=None, labels_aug=None), batch_size=5, quiet=True)
     assert torch.equal(full.z, clean.z) and torch.equal(full.w, clean.w)
     assert not torch.equal(full.z[0], torch.zeros_like(full.z[0]))
+
+
+def _with_copy(lat: FrozenLatents, rows: np.ndarray, seed: int) -> FrozenLatents:
+    g = torch.Generator().manual_seed(seed)
+    a = len(rows)
+    return lat.with_augmented(rows, torch.randn(a, *lat.z.shape[1:], generator=g),
+                              torch.randn(a, CFG.horizon, 3, generator=g), torch.randn(a, CFG.horizon, 3, generator=g))
+
+
+def test_augmented_rows_give_s_the_copy_and_stay_out_of_the_latent_loss() -> None:
+    """world_augment: a row on its shifted/rotated copy takes z0, w and w_gt from it; L_lat scores clean rows only."""
+    torch.manual_seed(0)
+    model = FutureX(CFG)
+    lat = _latents(40, 4)
+    idx = np.arange(0, 40 - 2 * CFG.seg_len)
+    lat = _with_copy(lat, idx[::2], 5)  # every other frame has a copy
+    obj = WorldObjective(TrainConfig(alpha=0.1, lambda_lat=1.0), model,
+                         target_variances(lat, idx, CFG.seg_len, CFG.segments))
+    batch_idx = idx[:8]
+    use = np.array([True, False, True, False, False, False, True, False])
+    b = obj.batch(lat, batch_idx, use)
+    assert lat.z_aug is not None and lat.w_gt_aug is not None and lat.aug_row is not None
+    assert torch.equal(b["z0"][0], lat.z_aug[0]) and torch.equal(b["w_gt"][2], lat.w_gt_aug[1])
+    assert torch.equal(b["z0"][1], lat.z[1]) and b["clean"].tolist() == (~use).tolist()
+    assert all(torch.equal(t, lat.z[torch.from_numpy(batch_idx) + (k + 1) * CFG.seg_len])
+               for k, t in enumerate(b["targets"]))
+    # L_lat of the mixed batch is L_lat of its clean rows alone (the rollout on w_gt is made for those only)
+    mixed = obj.loss(b)[1]["lat"]
+    clean_only = obj.loss(obj.batch(lat, batch_idx[~use]))[1]["lat"]
+    assert abs(mixed - clean_only) < 1e-5 * max(clean_only, 1.0)
+    with pytest.raises(ValueError, match=r"frames \[1\] have no augmented copy"):
+        obj.batch(lat, batch_idx[:2], np.array([False, True]))
+    everything_augmented = obj.loss(obj.batch(lat, idx[::2][:4], np.ones(4, bool)))[1]
+    assert everything_augmented["lat"] == 0.0 and everything_augmented["traj"] > 0.0
+
+
+def test_validation_with_the_copy_scores_it_apart_and_ships_on_the_mix() -> None:
+    model = FutureX(CFG)
+    lat = _latents(30, 6)
+    idx = np.arange(0, 30 - 2 * CFG.seg_len)
+    obj = WorldObjective(TrainConfig(batch_size=5), model, [1.0, 1.0])
+    plain = obj.validate(lat, idx)
+    row = obj.validate(_with_copy(lat, idx, 7), idx)
+    assert all(row[k] == v for k, v in plain.items())  # the clean metrics do not change
+    assert {"val_l1_w_aug", "val_l1_wref_aug", "val_think_share_aug"} <= set(row)
+    assert not any(k.startswith("val_nerr") and k.endswith("_aug") for k in row)  # latents: clean frames only
+    assert row["val_l1_wref_aug"] != row["val_l1_wref"]
+    assert row["val_l1_wref_mix"] == pytest.approx(0.5 * (row["val_l1_wref"] + row["val_l1_wref_aug"]))
