@@ -23,8 +23,17 @@ def replay_command(run_dir: Path | str, route_id: str, seed: int, index: int, su
     parts = ["futurex-sumo", "replay", str(run_dir), "--route-id", route_id, "--seed", str(seed),
              "--infraction", str(index)]
     if str(suite_path):
-        parts += ["--suite", str(suite_path)]
+        parts += ["--suite", _cwd_relative(Path(suite_path))]
     return shlex.join(parts)
+
+
+def _cwd_relative(path: Path) -> str:
+    """``path`` relative to the working directory when it lies under it (as the run directory is written), so a
+    committed command still works in another clone; else as given."""
+    try:
+        return str(path.resolve().relative_to(Path.cwd().resolve()))
+    except ValueError:
+        return str(path)
 
 
 def indexed_infractions(rows: Sequence[InfractionRow]) -> list[tuple[int, InfractionRow]]:

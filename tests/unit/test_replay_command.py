@@ -48,6 +48,13 @@ def test_replay_command_round_trips_through_the_parser() -> None:
     assert (args.before, args.after) == (5.0, 2.0)
 
 
+def test_a_suite_under_the_working_directory_is_written_relative_so_another_clone_can_run_it(
+        tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.chdir(tmp_path)
+    cmd = replay_command(Path("results/x"), "r1", 0, 0, tmp_path / "networks" / "s.yaml")
+    assert shlex.split(cmd)[-2:] == ["--suite", "networks/s.yaml"]
+
+
 def test_indices_count_per_route_and_seed_in_file_order() -> None:
     rows = [infraction(t=3.0), infraction(seed=1), infraction("stop_infraction", t=1.0)]
     assert [i for i, _ in indexed_infractions(rows)] == [0, 0, 1]
