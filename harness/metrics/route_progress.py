@@ -74,7 +74,11 @@ class Completion:
     def percent(self) -> float:
         if self.done:
             return 100.0
-        return 100.0 * self.metres / self._path.length if self._path.length > 0 else 0.0
+        if self._path.length <= 0:
+            return 0.0
+        # the LB's 100·accum[index]/accum[-1]; at the last point that can round to 100.00000000000001 (a route of
+        # 3.96 m does), which is no completion above 100 %: clamp (score_route refuses RC outside [0, 100])
+        return min(100.0, 100.0 * self.metres / self._path.length)
 
     def update(self, xy: np.ndarray) -> bool:
         """Advance; True on the tick the route is completed."""

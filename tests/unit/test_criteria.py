@@ -538,6 +538,16 @@ def test_route_completion_from_passed_points() -> None:
     assert crit.termination is None
 
 
+def test_route_completion_at_the_last_point_is_100_not_a_rounding_above_it() -> None:
+    """100 * 3.96 / 3.96 is 100.00000000000001 in floating point; a route run that passed its last point without
+    completing (it deviated there) crashed its worker in score_route (unseen screen, FutureX-All screen_300_00)."""
+    path = RP.RoutePath(np.array([[0.0, 0.0], [3.96000000000000085, 0.0]]))
+    assert 100.0 * path.length / path.length > 100.0  # the rounding itself
+    completion = RP.Completion(path)
+    completion.index = 1
+    assert not completion.done and completion.percent == 100.0
+
+
 def test_rc_window_advances_at_most_two_points_per_tick() -> None:
     crit = run(_drive([0.5, 10.5]))  # LB window: current + 2
     assert crit.metres_passed == pytest.approx(2.0)
