@@ -229,7 +229,7 @@ class Batcher:
 
     def _inputs(self, idx: np.ndarray, aug: np.ndarray | None) -> tuple[torch.Tensor, ...]:
         d = self.d
-        if aug is None:  # clean frames only: data without its augmented copy will do (the world stage drops it)
+        if aug is None:  # clean frames only (the latent targets' future frames): no augmented copy needed
             packed, tp = d.clean.bev[idx], d.clean.target_point[idx]  # [B, C/8, H, W], [B, 2]
         else:
             assert d.aug is not None
@@ -239,10 +239,6 @@ class Batcher:
         return (bev.to(self.device), torch.from_numpy(d.clean.speed[idx]).to(self.device),
                 torch.from_numpy(tp.astype(np.float32)).to(self.device),
                 torch.from_numpy(d.clean.command[idx].astype(np.int64)).to(self.device))
-
-    def clean_inputs(self, idx: np.ndarray) -> tuple[torch.Tensor, ...]:
-        """The model inputs (bev, speed, target point, command) of frames ``idx``, unaugmented."""
-        return self._inputs(idx, None)
 
     def batch(self, idx: np.ndarray, aug: np.ndarray | None) -> dict[str, Any]:
         d = self.d

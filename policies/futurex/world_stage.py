@@ -150,8 +150,9 @@ class WorldObjective:
         (every such frame must have one). ``clean`` [B] marks the rows L_lat scores."""
         n = self.model.cfg.seg_len
         t = torch.from_numpy(idx)
-        b = {"z0": lat.z[t], "w": lat.w[t], "w_gt": lat.w_gt[t], "clean": torch.ones(len(idx), dtype=torch.bool),
-             "targets": [lat.z[t + (k + 1) * n] for k in range(self.model.cfg.segments)]}
+        b: dict[str, Any] = {"z0": lat.z[t], "w": lat.w[t], "w_gt": lat.w_gt[t],
+                             "clean": torch.ones(len(idx), dtype=torch.bool),
+                             "targets": [lat.z[t + (k + 1) * n] for k in range(self.model.cfg.segments)]}
         if use_aug is not None and use_aug.any():
             assert lat.aug_row is not None and lat.z_aug is not None
             assert lat.w_aug is not None and lat.w_gt_aug is not None
@@ -159,9 +160,8 @@ class WorldObjective:
             if (rows < 0).any():
                 raise ValueError(f"frames {idx[use_aug][rows < 0][:5].tolist()} have no augmented copy")
             mask, r = torch.from_numpy(use_aug), torch.from_numpy(rows)
-            b["z0"] = lat.z[t].index_put((mask,), lat.z_aug[r])  # [B, L, C]
-            b["w"] = lat.w[t].index_put((mask,), lat.w_aug[r])  # [B, T, 3]
-            b["w_gt"] = lat.w_gt[t].index_put((mask,), lat.w_gt_aug[r])  # [B, T, 3]
+            for key, src in (("z0", lat.z_aug), ("w", lat.w_aug), ("w_gt", lat.w_gt_aug)):
+                b[key] = b[key].index_put((mask,), src[r])  # the clean rows' tensor with the copy's rows put in
             b["clean"] = ~mask
         return b
 

@@ -88,7 +88,7 @@ def test_perception_weights_put_an_ltf_baselines_f_and_pi_under_a_fresh_world_mo
 
 
 def test_encoding_without_the_augmented_copy_gives_the_same_latents() -> None:
-    """train_world drops the augmented BEVs before encoding (memory); the clean inputs must not need them."""
+    """train_world loads the caches without the augmented copy (memory); the clean encoding must not need it."""
     rng = np.random.default_rng(3)
     n, h, channels = 12, CFG.bev_size, CFG.bev_channels
 
