@@ -2,7 +2,7 @@
 
     python benchmarks/unseen_screen.py --candidates "LTF=ltf:instant:W1.pt,All=futurex:thinking:W2.pt" \
         [--nets 3] [--routes-per-net 2] [--seeds 0,1] [--net-seed-base 300] [--workers 2] \
-        [--out results/unseen_screen]
+        [--out results/unseen_screen] [--report-only]
 
 Why: checkpoints chosen on offline validation loss can drive badly (futurex2_k2_on_ltf2_dagger2: val L1 of
 w_ref below w's, yet FutureX-All left the route's lanes after every right turn on town01_like), and choosing
@@ -14,7 +14,8 @@ pedestrian crossing and a braking leader on every route). The default base 300 i
 Each candidate ``NAME=POLICY:MODE:WEIGHTS`` runs every net's suite with ``futurex-sumo run --resume`` into
 OUT/NAME/<net>/; then every candidate is paired with the first by (route, seed) over all nets (routes fixed,
 seeds resampled, as ``futurex-sumo compare``), and OUT/screen.md gets the table: DS, RC, IS, vehicle
-collisions and metres outside the route lanes per km, and ΔDS with its 95 % interval.
+collisions and metres outside the route lanes per km (pooled over ``rows.km_driven``, as ``compare`` and
+summary.csv count km), and ΔDS with its 95 % interval. ``--report-only`` rebuilds the table from the rows on disk.
 """
 
 from __future__ import annotations
@@ -28,7 +29,7 @@ from pathlib import Path
 from autopilot_unseen import netgenerate, random_routes, write_suite
 
 from harness.report.paired import Pair, compare_paired
-from harness.report.rows import RouteRow, read_route_rows
+from harness.report.rows import RouteRow, km_driven, read_route_rows
 
 
 @dataclass(frozen=True)
@@ -66,7 +67,10 @@ def build_suites(work: Path, nets: int, routes_per_net: int, length_m: float, ba
     return suites
 
 
-def run_candidate(c: Candidate, suite: Path, seeds: str, workers: int, out: Path) -> list[RouteRow]:
+def run_candidate(c: Candidate, suite: Path, seeds: str, workers: int, out: Path, report_only: bool = False
+                  ) -> list[RouteRow]:
+    if report_only:
+        return read_route_rows(out / "routes.csv")
     cmd = [sys.executable, "-m", "harness", "run", "--routes", str(suite), "--policy", c.policy, "--mode", c.mode,
            "--policy-arg", f"weights={c.weights}", "--seeds", seeds, "--workers", str(workers), "--out", str(out),
            "--resume", "--quiet"]
@@ -76,7 +80,7 @@ def run_candidate(c: Candidate, suite: Path, seeds: str, workers: int, out: Path
 
 
 def per_km(rows: list[RouteRow], attr: str) -> float:
-    km = max(sum(r.km_driven for r in rows), 1e-3)
+    km = max(sum(km_driven(r) for r in rows), 1e-3)
     return sum(float(getattr(r, attr)) for r in rows) / km
 
 
@@ -91,12 +95,14 @@ def main() -> int:
     p.add_argument("--workers", type=int, default=2)
     p.add_argument("--out", type=Path, default=Path("results/unseen_screen"))
     p.add_argument("--work", type=Path, default=None, help="generated networks and suites (default OUT/networks)")
+    p.add_argument("--report-only", action="store_true", help="rebuild screen.md from the runs on disk")
     args = p.parse_args()
     cands = parse_candidates(args.candidates)
     suites = build_suites(args.work or args.out / "networks", args.nets, args.routes_per_net, args.length,
                           args.net_seed_base)
     rows = {c.name: [r for s in suites for r in run_candidate(c, s, args.seeds, args.workers,
-                                                              args.out / c.name / s.stem)] for c in cands}
+                                                              args.out / c.name / s.stem, args.report_only)]
+            for c in cands}
     base = cands[0].name
     keyed = {n: {(r.route_id, r.seed): r for r in rs} for n, rs in rows.items()}
     lines = [f"Closed-loop screen on {len(suites)} unseen networks (netgenerate seeds {args.net_seed_base}.."
