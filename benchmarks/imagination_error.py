@@ -44,9 +44,10 @@ import numpy as np
 import torch
 
 from policies.futurex.data import DatasetArrays, root_cache
+from policies.futurex.dataset import load_caches
 from policies.futurex.model import FutureX
 from policies.futurex.policy import load_checkpoint
-from policies.futurex.train import Batcher, load_caches
+from policies.futurex.train import Batcher
 
 MOVING_PROGRESS_M = 0.5  # [m] expert's forward progress over the horizon that counts as "moving"
 

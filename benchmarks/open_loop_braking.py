@@ -21,8 +21,10 @@ import torch
 from harness.act.control import BRAKE_SPEED_MPS, target_speed
 from harness.sense.bev import CH, BevSpec
 from policies.futurex.data import split_by_route, unpack_bev
+from policies.futurex.dataset import cached_arrays
 from policies.futurex.policy import WEIGHTS_DIR, load_checkpoint
-from policies.futurex.train import Batcher, cached_arrays, load_train_config
+from policies.futurex.train import Batcher
+from policies.futurex.train_config import load_train_config
 
 AHEAD_M = (2.5, 15.0)  # [m] the "leader close ahead" box, along the ego's heading
 HALF_WIDTH_M = 1.5  # [m] ... and across

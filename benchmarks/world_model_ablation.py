@@ -43,11 +43,12 @@ from imagination_error import (  # benchmarks/ (script dir)
     total_variance,
 )
 
-from policies.futurex.data import DatasetArrays, split_by_route, thin_standing
+from policies.futurex.data import DatasetArrays, root_cache, split_by_route, thin_standing
+from policies.futurex.dataset import load_caches
 from policies.futurex.losses import auto_loss, improvement_ratio, think_flag, traj_l1, traj_loss
 from policies.futurex.model import FutureX, FutureXConfig, LatentWorldModel, TrajectoryEncoder
 from policies.futurex.policy import load_checkpoint
-from policies.futurex.train import Batcher, load_caches, root_cache
+from policies.futurex.train import Batcher
 
 REPO = Path(__file__).resolve().parents[1]  # the repository root
 PLAN_DT_S = 0.5  # [s] waypoint spacing

@@ -26,7 +26,8 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
 
 
 def main(args: argparse.Namespace) -> int:
-    from policies.futurex.train import config_from_args, train  # torch: imported only for this command
+    from policies.futurex.train import train  # torch: imported only for this command
+    from policies.futurex.train_config import config_from_args
 
     cfg = config_from_args(args)
     if cfg.stage == "world":  # f and π frozen: W, E_traj, S, G on the frozen encoder's latents (minutes)

@@ -325,7 +325,7 @@ def check_cache(path: Path, key: str) -> None:
 
 def root_cache(root: Path, horizon: int, seed: int, progress: bool = True) -> tuple[Path, DatasetArrays | None]:
     """One root's cache file (rendered once per key, beside its episodes), and the freshly rendered
-    dataset when it had to be built (else None: read it with ``policies.futurex.train.load_caches``)."""
+    dataset when it had to be built (else None: read it with ``policies.futurex.dataset.load_caches``)."""
     paths = [p for p in sorted(Path(root).glob("*/*.npz")) if usable_episode(load_meta(p))]
     if not paths:
         raise FileNotFoundError(f"no collected episodes under {root}: run `futurex-sumo collect` first")

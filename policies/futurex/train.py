@@ -7,207 +7,29 @@ metrics per epoch and a PNG of the curves. CPU by default; ``device: cuda`` wher
 from __future__ import annotations
 
 import copy
-import csv
 import dataclasses
 import json
 import sys
 import time
-from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 import torch
-import yaml
 
+from policies.futurex.curves import plot_curves, write_loss_rows
 from policies.futurex.data import (
     DatasetArrays,
-    FrameInputs,
-    root_cache,
     split_by_route,
     thin_standing,
     unpack_bev,
-    valid_frames,
 )
+from policies.futurex.dataset import cached_arrays
 from policies.futurex.imagination import total_variance_from_sums
 from policies.futurex.losses import LatentStats, futurex_loss, ltf_loss, pose_weight_tensor, traj_l1
 from policies.futurex.model import FutureX, FutureXConfig
 from policies.futurex.policy import load_checkpoint, save_checkpoint
-
-
-@dataclass(frozen=True)
-class TrainConfig:
-    name: str = "futurex_k2"  # checkpoint file stem
-    kind: str = "futurex"  # "futurex" | "ltf"
-    data_root: str = "data/expert"  # collected episodes
-    out_dir: str = "results/training"  # logs, curves, checkpoints per epoch
-    weights_dir: str = "policies/futurex/weights"  # the shipped checkpoint is copied here
-    model: dict[str, Any] = field(default_factory=dict)  # FutureXConfig overrides
-    epochs: int = 10
-    max_minutes: float = 60.0  # [min] wall-clock budget; training stops after the epoch that passes it
-    batch_size: int = 64
-    lr: float = 1e-4  # Adam (SPEC §10)
-    weight_decay: float = 0.0
-    augment_share: float = 0.5  # probability a sample uses its shifted/rotated copy
-    val_fraction: float = 0.15
-    threads: int = 2  # torch intra-op threads
-    device: str = "cpu"
-    seed: int = 0
-    max_val_samples: int = 3000
-    refine_all_weight: float = 0.25  # β: + β·mean(e_ref) over ALL rows (0 = SPEC §10 exactly; see README)
-    keep_standing: float = 0.25  # share of "expert stands still all horizon" samples kept (see data.thin_standing)
-    samples_per_epoch: int = 0  # 0 = every training sample once per epoch; else a random subset of this size
-    extra_data_roots: tuple[str, ...] = ()  # more collected roots (e.g. data/dagger), appended to data_root
-    init_weights: str = ""  # fine-tune this checkpoint (.pt with its manifest) instead of a fresh model
-    extra_share: float = 0.0  # share of each epoch's samples drawn from extra_data_roots (0 = uniform over all)
-    # Deviations from SPEC §10 (issue 13, docs/research/world_model_diagnosis.md); the defaults are SPEC's:
-    alpha: float = 0.25  # α of the thinking flag g = 1[r > α]
-    lambda_lat: float = 0.1  # λ1
-    latent_loss: str = "l1"  # "l1" (SPEC: mean |ẑ − z|) | "nmse" (||ẑ − z||² / running total target variance)
-    target_encoder: str = "online"  # latent targets from "online" (SPEC: the encoder, no grad) | "ema" (an EMA copy)
-    ema_decay: float = 0.99  # per step, of the "ema" target encoder
-    latent_plan: str = "w"  # W's plan for L_lat: "w" (π's, as S reads it: SPEC) | "w_gt" (the expert's, which
-    #                         drove the real future; S still reads the rollout on w, so w_gt never reaches S)
-    decouple_refine: bool = False  # e_ref (and β's term) score w.detach() + offsets: π learns from e_init only
-    pose_weights: tuple[float, ...] = ()  # per-pose weights [T] of every trajectory L1, scaled to mean 1 (() = alike)
-    perception_weights: str = ""  # world stage only: take the frozen f and π from this checkpoint (FutureX or ltf)
-    stage: str = "joint"  # "joint": every module together (this file) | "world": f and π frozen from init_weights,
-    #                       W, E_traj, S, G on the frozen encoder's own latents (policies/futurex/world_stage.py)
-    world_augment: bool = False  # world stage: S and G also train on the shifted/rotated copy (augment_share of the
-    #                              samples; L_lat on clean rows only) and the shipped epoch is the best on clean and
-    #                              augmented validation frames alike (policies/futurex/world_stage.py)
-
-    def __post_init__(self) -> None:
-        if self.kind not in ("futurex", "ltf"):
-            raise ValueError(f"train config field 'kind' must be 'futurex' or 'ltf', got {self.kind!r}")
-        object.__setattr__(self, "extra_data_roots", tuple(str(r) for r in self.extra_data_roots))
-        if not 0.0 <= self.extra_share < 1.0:
-            raise ValueError(f"train config field 'extra_share' must be in [0, 1), got {self.extra_share!r}")
-        if self.extra_share > 0.0 and not (self.extra_data_roots and self.samples_per_epoch):
-            raise ValueError("train config field 'extra_share' needs 'extra_data_roots' and 'samples_per_epoch'")
-        if self.batch_size < 1 or self.epochs < 1:
-            raise ValueError("train config fields 'batch_size' and 'epochs' must be >= 1")
-        object.__setattr__(self, "pose_weights", tuple(float(x) for x in self.pose_weights))
-        choices = {"latent_loss": ("l1", "nmse"), "target_encoder": ("online", "ema"), "latent_plan": ("w", "w_gt"),
-                   "stage": ("joint", "world")}
-        for key, allowed in choices.items():
-            if getattr(self, key) not in allowed:
-                raise ValueError(f"train config field {key!r} must be one of {allowed}, got {getattr(self, key)!r}")
-        if self.perception_weights and self.stage != "world":
-            raise ValueError("train config field 'perception_weights' is for 'stage: world' only")
-        if self.world_augment and self.stage != "world":
-            raise ValueError("train config field 'world_augment' is for 'stage: world' only (the joint stage always "
-                             "augments augment_share of its samples)")
-        if not 0.0 <= self.ema_decay < 1.0:
-            raise ValueError(f"train config field 'ema_decay' must be in [0, 1), got {self.ema_decay!r}")
-
-
-def load_train_config(path: Path | None, overrides: dict[str, Any] | None = None) -> TrainConfig:
-    raw: dict[str, Any] = {}
-    if path is not None:
-        loaded = yaml.safe_load(path.read_text()) or {}
-        if not isinstance(loaded, dict):
-            raise ValueError(f"{path}: a train config must be a mapping")
-        raw = loaded
-    raw |= overrides or {}
-    known = {f.name for f in dataclasses.fields(TrainConfig)}
-    for key in raw:
-        if key not in known:
-            raise ValueError(f"{path}: unknown train config field {key!r}; known: {sorted(known)}")
-    return TrainConfig(**raw)
-
-
-_CACHE_FRAME_KEYS = ("bev", "speed", "tp", "cmd", "bev_a", "tp_a", "lab", "lab_a")  # per-frame arrays of a cache
-_AUG_KEYS = ("bev_a", "tp_a", "lab_a")  # the shifted/rotated copy's arrays among them
-
-
-def _root_cache(root: Path, cfg: TrainConfig) -> tuple[Path, DatasetArrays | None]:
-    """One root's cache file (policies.futurex.data.root_cache: keyed on the episodes, the BEV version and
-    spec, the horizon and the augmentation), and the freshly rendered dataset when it had to be built."""
-    return root_cache(root, int(cfg.model.get("horizon", 8)), cfg.seed)
-
-
-def load_caches(caches: list[Path], horizon: int, augmented: bool = True) -> DatasetArrays:
-    """Dataset caches (one per root) as one dataset, in order; episode indices are offset and
-    ``episode_root`` says which cache each episode came from. Reads one array of one file at a
-    time into preallocated outputs, so memory peaks at the result plus one root's largest array
-    (the 5.8 GB autopilot cache is never held twice). ``augmented=False`` never reads the shifted/rotated
-    copy (``aug`` and ``labels_aug`` are None): half the BEV bytes, for the world stage's clean encoding."""
-    files = [np.load(c, allow_pickle=False) for c in caches]
-    try:
-        channels = {int(f["channels"]) for f in files}
-        if len(channels) != 1:
-            raise ValueError(f"dataset caches {[str(c) for c in caches]} have different BEV channel counts {channels}")
-        episodes = [f["episode"] for f in files]
-        n = [len(e) for e in episodes]
-
-        def cat(key: str) -> np.ndarray:
-            if len(files) == 1:
-                return np.asarray(files[0][key])  # one root: its array as read, no copy
-            first = files[0][key]
-            out = np.empty((sum(n), *first.shape[1:]), dtype=first.dtype)
-            out[: n[0]] = first
-            del first
-            o = n[0]
-            for f, k in zip(files[1:], n[1:]):
-                out[o:o + k] = f[key]
-                o += k
-            return out
-
-        frame = {k: cat(k) for k in _CACHE_FRAME_KEYS if augmented or k not in _AUG_KEYS}
-        keys = [[str(k) for k in f["route_key"]] for f in files]
-        offsets = np.cumsum([0] + [len(k) for k in keys[:-1]])
-        episode = np.concatenate([e + o for e, o in zip(episodes, offsets)]).astype(np.int32)
-        label_ok = np.concatenate([f["label_ok"] if "label_ok" in f.files else np.ones(k, bool)  # autopilot-only
-                                   for f, k in zip(files, n)])
-    finally:
-        for f in files:
-            f.close()
-    return DatasetArrays(
-        FrameInputs(frame["bev"], frame["speed"], frame["tp"], frame["cmd"]),
-        FrameInputs(frame["bev_a"], frame["speed"], frame["tp_a"], frame["cmd"]) if augmented else None,
-        frame["lab"], frame["lab_a"] if augmented else None, valid_frames(episode, horizon) & label_ok, episode,
-        [k for ks in keys for k in ks], channels.pop(), label_ok,
-        np.concatenate([np.full(len(k), i, np.int32) for i, k in enumerate(keys)]))
-
-
-def cache_files(cfg: TrainConfig) -> list[Path]:
-    """The cache file of ``data_root`` and of every ``extra_data_roots`` entry, in order, each rendered first if
-    missing (and dropped once written)."""
-    return [_root_cache(Path(r), cfg)[0] for r in (cfg.data_root, *cfg.extra_data_roots)]
-
-
-def load_augmented_rows(caches: list[Path], rows: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """The shifted/rotated copy of frames ``rows`` (int [A] ascending, indices into ``load_caches(caches)``'s
-    frames): packed BEVs uint8 [A, C/8, H, W], target points float32 [A, 2] and labels float32 [A, T, 3] in the
-    augmented frame. One root at a time, so memory peaks at the result plus one root's copy."""
-    parts: dict[str, list[np.ndarray]] = {k: [] for k in _AUG_KEYS}
-    offset = 0
-    for c in caches:
-        with np.load(c, allow_pickle=False) as f:
-            n = len(f["episode"])
-            local = rows[(rows >= offset) & (rows < offset + n)] - offset
-            for k in _AUG_KEYS:
-                parts[k].append(np.asarray(f[k][local]))
-        offset += n
-    bev, tp, lab = (np.concatenate(parts[k]) for k in _AUG_KEYS)
-    if len(bev) != len(rows):
-        raise ValueError(f"augmented rows reach frame {int(rows.max())}, but the caches hold {offset} frames")
-    return bev, tp, lab
-
-
-def cached_arrays(cfg: TrainConfig) -> DatasetArrays:
-    """``data_root``'s episodes, then those of every ``extra_data_roots`` entry, as one dataset."""
-    roots = (cfg.data_root, *cfg.extra_data_roots)
-    if len(roots) == 1:
-        cache, data = _root_cache(Path(roots[0]), cfg)
-        if data is not None:
-            return data  # just rendered: no need to read it back
-        caches = [cache]
-    else:  # each freshly rendered root is dropped once its cache is written (holding them all beside
-        # load_caches' output doubled the peak: expert + two DAgger roots, 10.3 GB of caches, ran out of 24 GiB)
-        caches = cache_files(cfg)
-    return load_caches(caches, int(cfg.model.get("horizon", 8)))
+from policies.futurex.train_config import TrainConfig
 
 
 def _init_model(cfg: TrainConfig, model_cfg: FutureXConfig, device: torch.device) -> FutureX:
@@ -319,36 +141,6 @@ def _val_metrics(model: FutureX, batcher: Batcher, idx: np.ndarray, cfg: TrainCo
             n += len(gt)
     model.train()
     return {k: v / max(n, 1) for k, v in sums.items()} | (imagination.metrics() if imagination is not None else {})
-
-
-def plot_curves(csv_path: Path, png_path: Path) -> None:
-    """Training losses; validation trajectory errors [m]; and, for FutureX, the validation imagination error
-    (rollout and copy-z⁰ per segment k, normalised: the mean latent scores 1). Shares, accuracies and the
-    targets' variances stay in the CSV."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    import pandas as pd
-
-    df = pd.read_csv(csv_path)
-    skip = ("val_switch_acc", "val_think_share", "val_g_share", "think_ratio")
-    cols = [c for c in df.columns if c not in ("epoch", "minutes", "samples", *skip) and "target_var" not in c]
-    panels = {"training losses": [c for c in cols if not c.startswith("val_")],
-              "validation L1 / ADE / FDE [m]": [c for c in cols if c.startswith("val_") and "nerr" not in c],
-              "validation imagination error (mean latent = 1)": [c for c in cols if c.startswith("val_nerr")]}
-    panels = {title: names for title, names in panels.items() if names}
-    fig, axes = plt.subplots(1, len(panels), figsize=(5.5 * len(panels), 4), squeeze=False)
-    for ax, (title, names) in zip(axes[0], panels.items(), strict=True):
-        for c in names:
-            ax.plot(df["epoch"], df[c], marker="o", label=c, linestyle="--" if "copy" in c else "-")
-        ax.set_title(title)
-        ax.set_xlabel("epoch")
-        ax.legend(fontsize=7)
-        ax.grid(alpha=0.3)
-    fig.tight_layout()
-    fig.savefig(png_path, dpi=110)
-    plt.close(fig)
 
 
 class Objective:
@@ -465,14 +257,6 @@ def train_val_frames(cfg: TrainConfig, data: DatasetArrays) -> tuple[np.ndarray,
     return train_idx, val_idx[:: max(1, len(val_idx) // cfg.max_val_samples)]
 
 
-def write_loss_rows(path: Path, rows: list[dict[str, float]]) -> None:
-    """The per-epoch rows as CSV, columns of the last row (an earlier row missing one leaves it empty)."""
-    with path.open("w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=list(rows[-1]), extrasaction="ignore")
-        w.writeheader()
-        w.writerows(rows)
-
-
 def extra_root_mask(data: DatasetArrays, idx: np.ndarray) -> np.ndarray:
     """bool [len(idx)]: the frame comes from an extra root (a DAgger round), not from data_root."""
     if data.episode_root is None:
@@ -580,16 +364,3 @@ def ship_best(cfg: TrainConfig, rows: list[dict[str, float]], key: str | None = 
     shutil.copyfile(src.with_suffix(".json"), shipped.with_suffix(".json"))
     print(f"{cfg.name}: shipping epoch {int(best['epoch'])} ({key} = {best[key]:.4f})", file=sys.stderr)
     return shipped
-
-
-def config_from_args(args: Any) -> TrainConfig:
-    """The train config of ``futurex-sumo train``'s arguments (the YAML, then the flags given)."""
-    overrides: dict[str, Any] = {}
-    for key in ("kind", "name", "epochs", "max_minutes", "data_root", "device", "seed"):
-        v = getattr(args, key, None)
-        if v is not None:
-            overrides[key] = v
-    cfg = load_train_config(args.config, overrides)
-    if getattr(args, "k", None):
-        cfg = dataclasses.replace(cfg, model=cfg.model | {"segments": int(args.k)})
-    return cfg

@@ -50,22 +50,14 @@ from typing import Any
 import numpy as np
 import torch
 
+from policies.futurex.curves import plot_curves, write_loss_rows
 from policies.futurex.data import DatasetArrays, FrameInputs, unpack_bev
+from policies.futurex.dataset import cache_files, load_augmented_rows, load_caches
 from policies.futurex.losses import auto_loss, improvement_ratio, latent_nmse, pose_weight_tensor, traj_l1
 from policies.futurex.model import THINK_THRESHOLD, FutureX, FutureXConfig
 from policies.futurex.policy import load_checkpoint, save_checkpoint
-from policies.futurex.train import (
-    TrainConfig,
-    cache_files,
-    epoch_samples,
-    extra_root_mask,
-    load_augmented_rows,
-    load_caches,
-    plot_curves,
-    ship_best,
-    train_val_frames,
-    write_loss_rows,
-)
+from policies.futurex.train import epoch_samples, extra_root_mask, ship_best, train_val_frames
+from policies.futurex.train_config import TrainConfig
 
 TRAINED = ("traj_encoder", "world", "summarizer", "switch")  # the modules this stage trains; f and π stay frozen
 

@@ -9,7 +9,7 @@ import pytest
 
 from harness.run.dagger import HandoverSchedule, expert_drives, expert_steps
 from policies.futurex.data import label_ok_frames
-from policies.futurex.train import load_augmented_rows, load_caches
+from policies.futurex.dataset import load_augmented_rows, load_caches
 
 
 def test_learner_drives_first_then_the_expert_for_expert_s() -> None:
@@ -54,7 +54,7 @@ def test_autopilot_episodes_label_every_frame_with_a_future() -> None:
 
 
 def _cache(path: Path, n_frames: list[int], first_key: int, label_ok: np.ndarray | None = None) -> Path:
-    """A dataset cache file as policies.futurex.train writes it (tiny, random-free)."""
+    """A dataset cache file as policies.futurex.data writes it (tiny, random-free)."""
     n = sum(n_frames)
     arrays = dict(bev=np.zeros((n, 2, 4, 4), np.uint8), speed=np.arange(n, dtype=np.float32),
                   tp=np.zeros((n, 2), np.float32), cmd=np.zeros(n, np.int64), bev_a=np.ones((n, 2, 4, 4), np.uint8),

@@ -21,7 +21,7 @@ from harness.sense.observation import RouteTracker
 from harness.suite import SuiteError, load_suite
 from harness.sumo.netmap import load_static_map
 from policies.futurex import data as D
-from policies.futurex.train import load_caches
+from policies.futurex.dataset import load_caches
 
 ROOT = Path(__file__).resolve().parents[2]
 CI_SUITE = ROOT / "networks" / "ci.yaml"

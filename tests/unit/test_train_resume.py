@@ -13,7 +13,8 @@ import torch
 import policies.futurex.train as train_mod
 from policies.futurex.data import DatasetArrays, FrameInputs
 from policies.futurex.policy import load_checkpoint
-from policies.futurex.train import TrainConfig, train
+from policies.futurex.train import train
+from policies.futurex.train_config import TrainConfig
 
 TINY_MODEL = {"bev_size": 32, "enc_widths": [8], "token_dim": 16, "grid": 4, "n_heads": 2, "n_world_layers": 1}
 

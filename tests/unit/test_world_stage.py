@@ -12,7 +12,7 @@ import torch
 from policies.futurex.data import DatasetArrays, FrameInputs
 from policies.futurex.model import FutureX, FutureXConfig
 from policies.futurex.policy import save_checkpoint
-from policies.futurex.train import TrainConfig
+from policies.futurex.train_config import TrainConfig
 from policies.futurex.world_stage import (
     FrozenLatents,
     WorldObjective,
