@@ -47,7 +47,7 @@ class TrainConfig:
     decouple_refine: bool = False  # e_ref (and β's term) score w.detach() + offsets: π learns from e_init only
     pose_weights: tuple[float, ...] = ()  # per-pose weights [T] of every trajectory L1, scaled to mean 1 (() = alike)
     perception_weights: str = ""  # world stage only: take the frozen f and π from this checkpoint (FutureX or ltf)
-    stage: str = "joint"  # "joint": every module together (this file) | "world": f and π frozen from init_weights,
+    stage: str = "joint"  # "joint": every module together (policies/futurex/train.py) | "world": f and π frozen from init_weights,
     #                       W, E_traj, S, G on the frozen encoder's own latents (policies/futurex/world_stage.py)
     world_augment: bool = False  # world stage: S and G also train on the shifted/rotated copy (augment_share of the
     #                              samples; L_lat on clean rows only) and the shipped epoch is the best on clean and
