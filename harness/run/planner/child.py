@@ -41,11 +41,28 @@ from harness.run.planner.wire import (
 
 
 def _watch_parent(parent_pid: int) -> None:
-    """Exit when the parent is gone (it was SIGKILLed and cannot close us)."""
+    """Exit when the parent is gone (it was SIGKILLed and cannot close us).
+
+    A spawned child's parent is ``parent_pid``. A child of the fork server (remote.planner_context) has the
+    server as its parent, which exits when ``parent_pid`` does: either way, the parent process changing means
+    the one that started us is gone. (Waiting for a request, the child also sees the pipe close.)"""
+    start_ppid = os.getppid()
+    if start_ppid != parent_pid and not _alive(parent_pid):
+        os._exit(0)
     while True:
         time.sleep(PARENT_POLL_S)
-        if os.getppid() != parent_pid:
+        if os.getppid() != start_ppid:
             os._exit(0)
+
+
+def _alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:  # it exists, under another user
+        return True
+    return True
 
 
 def _limit_threads(n: int) -> None:

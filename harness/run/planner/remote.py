@@ -1,4 +1,4 @@
-"""``RemotePolicy``: a policy in its own process (multiprocessing ``spawn``), with the Policy contract and a
+"""``RemotePolicy``: a policy in its own process (started from a fork server, else ``spawn``), with the Policy contract and a
 timeout per call (SPEC §1, §9).
 
 Faults become ``harness.run.episode.PlannerFailure`` with a reason the route's row keeps
@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import json
 import math
+import multiprocessing
 import os
 import time
 import weakref
@@ -51,6 +52,24 @@ from harness.run.planner.wire import (
 )
 
 # ---------------------------------------------------------------- the parent side
+
+# What the planner processes' fork server imports once, so that each planner process starts without paying for
+# it (torch's import is ≈ 1.6 s of CPU, every route): the heavy dependencies of the learned policies.
+FORKSERVER_PRELOAD = ("numpy", "torch", "cv2")
+
+
+def planner_context() -> Any:
+    """The multiprocessing context planner processes start from: a fork server (POSIX) that has imported
+    FORKSERVER_PRELOAD, one per process that starts planners, started with the first; else ``spawn``.
+
+    Each route still gets a process of its own, with nothing of another route's policy in it: the fork server
+    only imports modules and never runs a policy, so a plan is the same bit for bit either way (pinned by
+    tests/integration/test_planner_start.py). The child sets its thread counts itself (child.py)."""
+    if "forkserver" not in multiprocessing.get_all_start_methods():
+        return get_context("spawn")
+    ctx = get_context("forkserver")
+    ctx.set_forkserver_preload(list(FORKSERVER_PRELOAD))  # read when the fork server starts (once)
+    return ctx
 
 
 @dataclass(frozen=True)
@@ -117,7 +136,7 @@ class RemotePolicy:
     # ------------------------------------------------------------ lifecycle
 
     def _start(self) -> None:
-        ctx = get_context("spawn")
+        ctx = planner_context()
         parent, child = ctx.Pipe(duplex=True)
         proc = ctx.Process(target=child_main, name=f"planner:{self.spec}", daemon=True,
                            args=(child, self.spec, self._kwargs_json, self.torch_threads, os.getpid()))

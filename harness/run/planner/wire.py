@@ -1,7 +1,7 @@
 """The planner process's wire format: pure encode/decode of every message, tested without processes (SPEC §9).
 
 ``RemotePolicy(spec, kwargs)`` has the Policy contract (``reset(route)`` / ``plan(obs)``);
-behind it a child process (multiprocessing ``spawn``) builds the policy with
+behind it a child process (remote.planner_context: a fork server, else ``spawn``) builds the policy with
 ``policies.make_policy(spec, kwargs)`` and answers one request at a time.
 
 Wire format (no pickle of observations, plans or route info):
