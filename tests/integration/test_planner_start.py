@@ -2,8 +2,9 @@
 imported torch once, so a route's planner process no longer pays torch's import, and with nothing else in
 common: the plans are those of a spawned planner to the last bit, and a child still dies with its parent.
 
-Wall time: no timing is asserted (the start cost is measured by ``futurex-sumo bench``); every wait that
-is not under test runs under GENEROUS_TIMEOUT_S.
+Wall time: no timing is asserted (what the fork server saves was measured on ``.ci/run`` from a fresh clone:
+README, "Measured", session 15; ``futurex-sumo bench`` does not time planner starts); every wait that is not
+under test runs under GENEROUS_TIMEOUT_S.
 """
 
 from __future__ import annotations
