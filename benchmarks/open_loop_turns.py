@@ -31,13 +31,14 @@ import math
 import subprocess
 import sys
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import torch
 from unseen_screen import build_suites
 
 from harness.metrics.bootstrap import bootstrap_mean
-from policies.futurex.data import DataConfig, build_arrays, unpack_bev
+from policies.futurex.data import DataConfig, DatasetArrays, build_arrays, unpack_bev
 from policies.futurex.policy import load_checkpoint
 
 NEAR_POSES = 4  # poses 1..4 (0.5-2 s): what the controller's pure pursuit and speed read
@@ -55,7 +56,7 @@ def collect(suites: list[Path], seeds: str, workers: int, root: Path) -> None:
         subprocess.run(cmd, check=True)
 
 
-def predict(weights: Path, data, idx: np.ndarray) -> dict[str, np.ndarray]:  # type: ignore[no-untyped-def]
+def predict(weights: Path, data: DatasetArrays, idx: np.ndarray) -> dict[str, np.ndarray]:
     """{'w': float32 [n, T, 3], and for FutureX 'w_ref'} on frames ``idx`` (clean inputs)."""
     model, cfg, _ = load_checkpoint(weights)
     out: dict[str, list[np.ndarray]] = {"w": []}
@@ -106,7 +107,8 @@ def main() -> int:
     labels = data.labels_clean[idx]  # [n, T, 3]
     turn = np.degrees(labels[:, NEAR_POSES - 1, 2])  # [n] expert heading at 2 s
     episode = data.episode[idx]  # [n]
-    rows, lines = [], []
+    rows: list[dict[str, Any]] = []
+    lines: list[str] = []
     base_err: dict[str, np.ndarray] | None = None
     for w in weights:
         preds = predict(w, data, idx)
@@ -124,7 +126,7 @@ def main() -> int:
                              "near_abs_dy_m": float(e["near_abs_dy"][m].mean()), "l2_m": float(e["l2"][m].mean()),
                              "d_near_abs_dy_m": diff.estimate, "d_low": diff.low, "d_high": diff.high})
     order = {name: k for k, (name, _, _) in enumerate((("all", 0, 0), *TURN_CLASSES))}
-    rows.sort(key=lambda r: order[r["turn"]])  # stable: weights in the given order within a turn
+    rows.sort(key=lambda r: order[str(r["turn"])])  # stable: weights in the given order within a turn
     args.out.mkdir(parents=True, exist_ok=True)
     with open(args.out / "open_loop.csv", "w", newline="") as f:
         wr = csv.DictWriter(f, fieldnames=list(rows[0]))

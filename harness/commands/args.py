@@ -16,6 +16,17 @@ def seeds_list(text: str) -> list[int]:
         raise argparse.ArgumentTypeError(f"--seeds must be comma-separated integers, got {text!r}") from exc
 
 
+def positive_int(text: str) -> int:
+    """argparse type of a count that must be at least 1."""
+    try:
+        value = int(text)
+    except ValueError as exc:
+        raise argparse.ArgumentTypeError(f"must be an integer >= 1, got {text!r}") from exc
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"must be an integer >= 1, got {text!r}")
+    return value
+
+
 def policy_arg(text: str) -> tuple[str, Any]:
     """argparse type of --policy-arg / --learner-arg: KEY=VALUE, the value typed as in YAML."""
     key, sep, value = text.partition("=")

@@ -19,6 +19,7 @@ from pathlib import Path
 import numpy as np
 
 from harness.act.control import Controller, bicycle_step
+from harness.commands.args import positive_int
 from harness.metrics.criteria import Criteria
 from harness.records import Snapshot
 from harness.sense.bev import BevRenderer, BevSpec
@@ -39,6 +40,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--pedestrians", type=int, default=60)
     p.add_argument("--out", type=Path, default=None, help="folder for components.csv, scaling.csv, closed_loop.csv")
     p.add_argument("--calls", type=int, default=200, help="planner calls timed per mode")
+    p.add_argument("--starts", type=positive_int, default=5, help="planner processes started and closed per policy")
     p.add_argument("--ticks-only", action="store_true", help="only the harness tick components")
     p.add_argument("--loop-routes", default="ci", help="suite of the closed-loop real-time-factor runs")
     p.add_argument("--loop-route-id", default="ci_00")
@@ -141,6 +143,21 @@ def bench_ipc(calls: int) -> np.ndarray:
     return ts - compute
 
 
+def bench_planner_start(starts: int, spec: str = "futurex", kwargs: dict[str, str] | None = None) -> np.ndarray:
+    """Wall time [ms] from constructing a RemotePolicy to its child's READY (policy built, weights loaded), then
+    closing it, ``starts`` times in this process: the first start also starts the fork server (remote.planner_context),
+    later ones fork from it, as every route after a worker's first does."""
+    from harness.run.planner.remote import RemotePolicy
+
+    ts = np.zeros(starts)
+    for i in range(starts):
+        t0 = time.perf_counter()
+        policy = RemotePolicy(spec, kwargs)
+        ts[i] = (time.perf_counter() - t0) * 1e3
+        policy.close()
+    return ts
+
+
 def bench_closed_loop(routes: str, route_id: str, futurex_weights: Path | None = None,
                       ltf_weights: Path | None = None) -> list[dict[str, object]]:
     """Real-time factor (sim s per wall s) of each policy on one route, the policy in the simulation's process
@@ -211,6 +228,11 @@ def main(args: argparse.Namespace) -> int:
 
         fx = {2: args.futurex_weights} if args.futurex_weights else None
         rows += [_stats_row(k, v) for k, v in forward_latency_ms(args.calls, fx).items()]
+        # before any other planner of this process: the first start also starts the fork server
+        cv_starts = bench_planner_start(args.starts + 1, "constant-velocity")
+        rows.append(_stats_row("planner_start_first", cv_starts[:1]))
+        rows.append(_stats_row("planner_start_constant_velocity", cv_starts[1:]))
+        rows.append(_stats_row("planner_start_futurex", bench_planner_start(args.starts, "futurex")))
         rows.append(_stats_row("planner_ipc_round_trip", bench_ipc(args.calls)))
     print(f"{'component':<24} {'median ms':>10} {'p95 ms':>8}")
     for r in rows:

@@ -3,7 +3,7 @@ imported torch once, so a route's planner process no longer pays torch's import,
 common: the plans are those of a spawned planner to the last bit, and a child still dies with its parent.
 
 Wall time: no timing is asserted (what the fork server saves was measured on ``.ci/run`` from a fresh clone:
-README, "Measured", session 15; ``futurex-sumo bench`` does not time planner starts); every wait that is not
+README, "Measured", session 15; ``futurex-sumo bench`` reports planner_start_* rows); every wait that is not
 under test runs under GENEROUS_TIMEOUT_S.
 """
 
@@ -14,7 +14,7 @@ import signal
 import subprocess
 import sys
 import time
-from multiprocessing import get_context
+from multiprocessing import active_children, get_context
 
 import numpy as np
 import pytest
@@ -114,3 +114,13 @@ def test_planner_of_a_killed_parent_exits() -> None:
         assert _gone(child, GENEROUS_TIMEOUT_S), f"planner {child} outlived its killed parent"
     finally:
         parent.kill()
+
+
+def test_bench_planner_start_times_each_start_and_leaves_no_planner_running() -> None:
+    from harness.commands.bench import bench_planner_start
+
+    before = {p.pid for p in active_children()}
+    ms = bench_planner_start(2, "constant-velocity")
+    assert ms.shape == (2,) and np.all(np.isfinite(ms)) and np.all(ms > 0)
+    after = {p.pid for p in active_children()}
+    assert after <= before  # every planner it started was closed and reaped
