@@ -8,8 +8,8 @@ tagged ``<policy>@<weights>``) and prints, as Markdown:
 1. per cell: mean DS, its 95 % routes-fixed interval, the pooled within-route seed SD of DS and the
    seeds per route a +-5 / +-10 DS routes-fixed interval needs (``power.seeds_needed``);
 2. per town, the paper's differences with the default (round-2 DAgger) weights, FutureX-All - LTF,
-   FutureX-Auto - LTF, Thinking - Instant and Auto - All, paired by (route, seed) exactly as
-   ``futurex-sumo compare`` pairs them: ΔDS with its routes-fixed and routes-sampled 95 % intervals,
+   FutureX-Auto - LTF, Thinking - Instant and Auto - All, on the seeds both cells ran (cells stop gaining
+   seeds once their differences are decided), paired by (route, seed) exactly as ``futurex-sumo compare`` pairs them: ΔDS with its routes-fixed and routes-sampled 95 % intervals,
    the sign-flip p, the smallest detectable ΔDS (80 % power), the pairing correlation, the within-route
    SD of the differences, the seeds a +-5 ΔDS interval needs and the verdict.
 
@@ -75,14 +75,16 @@ def cell_table(by_cell: dict[tuple[str, str, str], list[RouteRow]]) -> list[str]
 
 
 def difference_table(by_cell: dict[tuple[str, str, str], list[RouteRow]]) -> list[str]:
-    lines = ["| town | B − A | pairs | ΔDS | 95 % routes fixed | 95 % routes sampled | p (sign-flip) | "
+    lines = ["| town | B − A | seeds | pairs | ΔDS | 95 % routes fixed | 95 % routes sampled | p (sign-flip) | "
              "detectable at 80 % | pair correlation | within-route SD of ΔDS | seeds for ±5 | verdict |",
-             "|" + "---|" * 12]
+             "|" + "---|" * 13]
     for suite in sorted({k[0] for k in by_cell}):
         for label, (pb, mb), (pa, ma) in DIFFERENCES:
             a, b = by_cell.get((suite, DEFAULT_WEIGHTS[pa], ma)), by_cell.get((suite, DEFAULT_WEIGHTS[pb], mb))
             if not a or not b:
                 continue
+            common = {r.seed for r in a} & {r.seed for r in b}  # a decided difference keeps its cells' seeds
+            a, b = [r for r in a if r.seed in common], [r for r in b if r.seed in common]
             pairs = pair_runs(a, b)
             fixed = compare_paired(pairs, design="routes-fixed")
             sampled = compare_paired(pairs, design="routes-sampled")
@@ -91,7 +93,7 @@ def difference_table(by_cell: dict[tuple[str, str, str], list[RouteRow]]) -> lis
             sd = within_route_sd(d, routes)
             f, s = fixed.metric("DS"), sampled.metric("DS")
             lines.append(
-                f"| {suite} | {label} | {len(pairs)} | {f.delta.estimate:+.1f} | {f.delta.low:+.1f} … {f.delta.high:+.1f} | "
+                f"| {suite} | {label} | {len(common)} | {len(pairs)} | {f.delta.estimate:+.1f} | {f.delta.low:+.1f} … {f.delta.high:+.1f} | "
                 f"{s.delta.low:+.1f} … {s.delta.high:+.1f} | {f.p_value:.3f} | {fixed.mde:.1f} | {fixed.correlation:+.2f} | "
                 f"{sd:.1f} | {seeds_needed(sd, len(set(routes)), 5.0)} | {fixed.verdict} |")
     return lines
