@@ -51,8 +51,10 @@ def file_digest(path: Path | str | None) -> str:
 
 
 # What decides a run besides its digested inputs (suite, network, weights): the code. A commit that adds only
-# results or weights keeps the commit runs record, so a table resumed across such commits keeps its rows.
-SOURCE_PATHS = ("harness", "policies", "benchmarks", "pyproject.toml", ":(exclude)policies/futurex/weights")
+# results, weights or training configs (recipes: a run reads the weights they made, by digest) keeps the commit
+# runs record, so a table resumed across such commits keeps its rows.
+SOURCE_PATHS = ("harness", "policies", "benchmarks", "pyproject.toml", ":(exclude)policies/futurex/weights",
+                ":(exclude)policies/futurex/configs")
 
 
 def source_commit(root: Path) -> str:

@@ -76,8 +76,9 @@ def test_config_hash_covers_suite_network_kwargs_weights_and_commit() -> None:
 
 
 def test_a_commit_of_results_only_keeps_the_source_commit_rows_record(tmp_path: Path) -> None:
-    """Rows record the last commit that changed the source, so committing a table's results or new weights
-    mid-way does not make ``--resume`` refuse its own rows; a source edit does change it (``+dirty``)."""
+    """Rows record the last commit that changed the source, so committing a table's results, new weights or a
+    training config mid-way does not make ``--resume`` refuse its own rows; a source edit does change it
+    (``+dirty``)."""
     def git(*args: str) -> str:
         return subprocess.run(["git", "-C", str(tmp_path), *args], capture_output=True, text=True,
                               check=True).stdout.strip()
@@ -92,9 +93,16 @@ def test_a_commit_of_results_only_keeps_the_source_commit_rows_record(tmp_path: 
     code = git("rev-parse", "HEAD")
     (tmp_path / "results").mkdir()
     (tmp_path / "results" / "routes.csv").write_text("a\n")
+    for kept in ("weights/new.pt", "configs/new.yaml"):  # a checkpoint and the recipe that trained it
+        (tmp_path / "policies" / "futurex" / kept).parent.mkdir(parents=True, exist_ok=True)
+        (tmp_path / "policies" / "futurex" / kept).write_text("w\n")
     git("add", "-A")
-    git("commit", "-qm", "results")
+    git("commit", "-qm", "results, weights and a training config")
     assert git("rev-parse", "HEAD") != code and source_commit(tmp_path) == code
+    (tmp_path / "policies" / "futurex" / "configs" / "new.yaml").write_text("w2\n")
+    assert source_commit(tmp_path) == code
+    git("commit", "-qam", "a config edit")
+    assert source_commit(tmp_path) == code
     (tmp_path / "results" / "routes.csv").write_text("a\nb\n")  # a table being written: not a source change
     assert source_commit(tmp_path) == code
     (tmp_path / "harness" / "a.py").write_text("x = 2\n")
