@@ -9,9 +9,10 @@ tagged ``<policy>@<weights>``) and prints, as Markdown:
    seeds per route a +-5 / +-10 DS routes-fixed interval needs (``power.seeds_needed``);
 2. per town, the paper's differences with the default (round-2 DAgger) weights, FutureX-All - LTF,
    FutureX-Auto - LTF, Thinking - Instant and Auto - All, on the seeds both cells ran (cells stop gaining
-   seeds once their differences are decided), paired by (route, seed) exactly as ``futurex-sumo compare`` pairs them: ΔDS with its routes-fixed and routes-sampled 95 % intervals,
-   the sign-flip p, the smallest detectable ΔDS (80 % power), the pairing correlation, the within-route
-   SD of the differences, the seeds a +-5 ΔDS interval needs and the verdict.
+   seeds once their differences are decided), paired by (route, seed) exactly as ``futurex-sumo compare``
+   pairs them: ΔDS with its routes-fixed and routes-sampled 95 % intervals, the sign-flip p, the smallest
+   detectable ΔDS (80 % power), the pairing correlation, the within-route SD of the differences, the seeds
+   a +-5 ΔDS interval needs and the verdict.
 
 ``--split-into DIR`` also writes every cell's rows as DIR/<suite>-<policy>-<mode>/routes.csv, run
 directories that ``futurex-sumo compare`` and ``futurex-sumo report`` read. A benchmark, not a test.
@@ -93,8 +94,9 @@ def difference_table(by_cell: dict[tuple[str, str, str], list[RouteRow]]) -> lis
             sd = within_route_sd(d, routes)
             f, s = fixed.metric("DS"), sampled.metric("DS")
             lines.append(
-                f"| {suite} | {label} | {len(common)} | {len(pairs)} | {f.delta.estimate:+.1f} | {f.delta.low:+.1f} … {f.delta.high:+.1f} | "
-                f"{s.delta.low:+.1f} … {s.delta.high:+.1f} | {f.p_value:.3f} | {fixed.mde:.1f} | {fixed.correlation:+.2f} | "
+                f"| {suite} | {label} | {len(common)} | {len(pairs)} | {f.delta.estimate:+.1f} | "
+                f"{f.delta.low:+.1f} … {f.delta.high:+.1f} | {s.delta.low:+.1f} … {s.delta.high:+.1f} | "
+                f"{f.p_value:.3f} | {fixed.mde:.1f} | {fixed.correlation:+.2f} | "
                 f"{sd:.1f} | {seeds_needed(sd, len(set(routes)), 5.0)} | {fixed.verdict} |")
     return lines
 

@@ -20,8 +20,8 @@ def positive_int(text: str) -> int:
     """argparse type of a count that must be at least 1."""
     try:
         value = int(text)
-    except ValueError as exc:
-        raise argparse.ArgumentTypeError(f"must be an integer >= 1, got {text!r}") from exc
+    except ValueError:
+        value = 0
     if value < 1:
         raise argparse.ArgumentTypeError(f"must be an integer >= 1, got {text!r}")
     return value

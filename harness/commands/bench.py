@@ -143,7 +143,7 @@ def bench_ipc(calls: int) -> np.ndarray:
     return ts - compute
 
 
-def bench_planner_start(starts: int, spec: str = "futurex", kwargs: dict[str, str] | None = None) -> np.ndarray:
+def bench_planner_start(starts: int, spec: str) -> np.ndarray:
     """Wall time [ms] from constructing a RemotePolicy to its child's READY (policy built, weights loaded), then
     closing it, ``starts`` times in this process: the first start also starts the fork server (remote.planner_context),
     later ones fork from it, as every route after a worker's first does."""
@@ -152,7 +152,7 @@ def bench_planner_start(starts: int, spec: str = "futurex", kwargs: dict[str, st
     ts = np.zeros(starts)
     for i in range(starts):
         t0 = time.perf_counter()
-        policy = RemotePolicy(spec, kwargs)
+        policy = RemotePolicy(spec)
         ts[i] = (time.perf_counter() - t0) * 1e3
         policy.close()
     return ts
