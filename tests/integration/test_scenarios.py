@@ -53,6 +53,12 @@ ROUTES: dict[str, tuple[str, list[str], list[dict], str]] = {
 }
 SCENARIO_ROUTES = [r for r in ROUTES if r != "control_loss_off"]
 TRAFFIC = {"vehicles": 8, "pedestrians": 5}  # background traffic of the determinism runs ("<id>_traffic")
+# [s] the determinism runs end here: a few seconds after the scenario has played out at seed 10 (measured, in s:
+# the leader braked and stood by 15, the crosser gone at 15.5, the parked car passed by 25, the steering noise
+# at ≈ 8, the runner gone at 19.7, the crossing car gone at 64.5, the cut-in done by 15); the whole routes take
+# 55-78 s, so this halves the simulated time and keeps every scripted action
+DETERMINISM_STOP_S = {"lead_brake": 30.0, "ped_crossing": 20.0, "parked_obstacle": 30.0, "control_loss": 20.0,
+                      "red_light_runner": 25.0, "junction_crossing": 68.0, "cut_in": 30.0}
 
 
 class RecordingWorld(World):
@@ -106,9 +112,10 @@ def suite_path(tmp_path_factory: pytest.TempPathFactory) -> dict[str, Path]:
     return out
 
 
-def _run(suite_path: dict[str, Path], rid: str, seed: int = 0) -> Run:
+def _run(suite_path: dict[str, Path], rid: str, seed: int = 0, stop_s: float | None = None) -> Run:
     town, _edges, _scen, policy = ROUTES[rid.removesuffix("_traffic")]
-    job = RouteJob(str(suite_path[town]), rid, seed, policy, "instant", "longest6", keep_snapshots=True)
+    job = RouteJob(str(suite_path[town]), rid, seed, policy, "instant", "longest6", keep_snapshots=True,
+                   stop_s=stop_s)
     res = execute_job(job, world_factory=RecordingWorld)
     assert RecordingWorld.last is not None
     assert res.log is not None and res.log.snapshots, res.row.status
@@ -302,7 +309,9 @@ def test_same_seed_gives_identical_scenario_actors(suite_path, rid: str) -> None
     same trajectories, and the same ego trajectory (for control_loss, the disturbed one)."""
     # seed 10: with this seed's background traffic every scenario stages its own actor (with another seed a
     # background leader may become lead_brake's braking car, or the runner may find no gap to be inserted)
-    first, again = _run(suite_path, f"{rid}_traffic", seed=10), _run(suite_path, f"{rid}_traffic", seed=10)
+    stop = DETERMINISM_STOP_S[rid]
+    first, again = (_run(suite_path, f"{rid}_traffic", seed=10, stop_s=stop) for _ in range(2))
+    assert first.snaps[-1].t == pytest.approx(stop, abs=0.06), "the run ends at its stop time"
     if rid != "control_loss":
         assert scenario_tracks(first.snaps), f"{rid}: no scenario actor seen"
     assert scenario_tracks(first.snaps) == scenario_tracks(again.snaps)
