@@ -10,6 +10,10 @@ FutureX with one controlled change:
 - ``IgnoresRedLights``: the ``tl_red`` channel of every observation is blanked before the model sees it.
 - ``Stale``: each plan is computed from the observation of ``lag`` planning calls ago (0.1 s each at the
   default cadence) and acted on as if it were fresh: late reactions, in a frame ``lag`` calls old.
+- ``StaleSometimes``: latency jitter. A share ``share`` of the planning calls, drawn per call from a
+  generator seeded by (``seed``, the route run's seed, its route id), plans from the observation of ``lag``
+  calls ago; the others from the current one. Lag costs on the CI suite are cliffs on the tick grid (100 ms
+  costs nothing, 150 ms costs about 24 DS); the share dials between them.
 
 A weaker checkpoint is a weights file, not a class: ``python benchmarks/gate_regressions.py interpolate
 --alpha 0.5 --out /tmp/weak.pt`` writes the parameters (1 - alpha) * default + alpha * behaviour-cloning
@@ -20,6 +24,7 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
+import zlib
 from collections import deque
 from pathlib import Path
 from typing import Any
@@ -87,6 +92,23 @@ class Stale(_Wrapped):
     def plan(self, obs: Observation) -> Plan:
         self._past.append(obs)
         return self.inner.plan(self._past[0])  # the oldest kept: `lag` calls ago once the queue is full
+
+
+class StaleSometimes(Stale):
+    def __init__(self, share: float = 0.5, lag: int = 2, seed: int = 0, **kw: Any) -> None:
+        super().__init__(lag=lag, **kw)
+        self.share = float(share)  # [-] of the planning calls that act on a stale observation
+        self.seed = int(seed)
+        self._rng = np.random.default_rng(self.seed)
+
+    def reset(self, route: RouteInfo) -> None:
+        super().reset(route)
+        self._rng = np.random.default_rng([self.seed, route.seed, zlib.crc32(route.route_id.encode())])
+
+    def plan(self, obs: Observation) -> Plan:
+        self._past.append(obs)
+        stale = self._rng.random() < self.share
+        return self.inner.plan(self._past[0] if stale else obs)
 
 
 def interpolate(alpha: float, out: Path, start: str = "futurex_k2_dagger2", end: str = "futurex_k2") -> Path:

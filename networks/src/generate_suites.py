@@ -29,6 +29,15 @@ import check_suites as cs  # noqa: E402
 ALL_TYPES = cs.SCENARIO_TYPES
 
 
+@dataclass(frozen=True)
+class FixedRoute:
+    """A route written as given (no search, no scenario placement), after the suite's chosen routes."""
+
+    edges: tuple[str, ...]
+    vehicles: int | None  # the route's own background vehicle count (route-level ``traffic``), None: the suite's
+    note: str  # why it is there, written above it
+
+
 @dataclass
 class SuiteSpec:
     file: str
@@ -51,6 +60,7 @@ class SuiteSpec:
     walks_per_edge: int = 40
     examine: int = 60  # candidates per target whose scenario placement is tried
     density_note: str = ""
+    fixed_routes: tuple[FixedRoute, ...] = ()  # hand-designed routes appended after the chosen ones
     routes: list[dict] = field(default_factory=list)
 
 
@@ -110,6 +120,11 @@ SUITES = [
         max_scenarios=2,
         types=("ped_crossing", "lead_brake"),
         density_note="modest traffic to keep CI fast (fixed 30 vehicles, 20 pedestrians)",
+        # The gate's red-light check (issue 12): on ci_00-02 a background car is queued at c's red ahead of the
+        # ego on most seeds, so a red-light runner meets the red first on ~1 seed in 3. With no background
+        # vehicles the ego reaches c's stop line alone during the east-west red (0-45 s) on every seed.
+        fixed_routes=(FixedRoute(("w_c", "c_e"), vehicles=0,
+                                 note="signal compliance: no background vehicles, the ego alone at c's red"),),
     ),
     SuiteSpec(
         "train_town01_like.yaml",
@@ -337,6 +352,12 @@ def build_suite(spec: SuiteSpec, done: dict[str, SuiteSpec]) -> None:
         spec.routes.append(
             {"id": f"{spec.file.removesuffix('.yaml')}_{k:02d}", "info": info, "scenarios": scen, "edges": info.edges}
         )
+    for fixed in spec.fixed_routes:
+        info = cs.analyse_route(net, list(fixed.edges))
+        if info.errors or not (lo <= info.length <= hi):
+            raise SystemExit(f"{spec.file}: fixed route {fixed.edges}: {info.errors or f'length {info.length:.1f} m'}")
+        spec.routes.append({"id": f"{spec.file.removesuffix('.yaml')}_{len(spec.routes):02d}", "info": info,
+                            "scenarios": [], "edges": info.edges, "fixed": fixed})
 
 
 # ----------------------------------------------------------------------------- YAML
@@ -401,12 +422,19 @@ def write_suite(spec: SuiteSpec) -> Path:
         info: cs.RouteInfo = r["info"]
         counts = ", ".join(f"{v} {k}" for k, v in sorted(info.counts().items()))
         left, right = info.turns()
+        fixed: FixedRoute | None = r.get("fixed")
+        if fixed is not None:
+            out.append(f"  # {fixed.note}")
         out.append(
             f"  # {info.length:.1f} m, {len(info.edges)} edges; junctions: {counts}; "
             f"stops at {info.stops()}; turns: {left} left, {right} right"
         )
         out.append(f"  - id: {r['id']}")
         out.append(f"    edges: {_wrap_list(list(info.edges), 12)}")
+        if fixed is not None and fixed.vehicles is not None:
+            out.append(f"    traffic: {{vehicles: {fixed.vehicles}}}")
+        if not r["scenarios"]:
+            continue
         out.append("    scenarios:")
         for t, at in r["scenarios"]:
             entry = f"      - {{type: {t}, at: {at}}}"

@@ -114,14 +114,31 @@ def test_training_suites_are_disjoint_from_evaluation():
 def test_ci_suite_covers_signal_stop_and_scenarios():
     suite = _suite("ci.yaml")
     net = _net(suite)
-    assert 2 <= len(suite["routes"]) <= 3
+    assert 3 <= len(suite["routes"]) <= 4
     types = set()
     for r in suite["routes"]:
         info = cs.analyse_route(net, r["edges"])
         assert 300.0 <= info.length <= 500.0
         types |= {j.type for j in info.junctions}
     assert "traffic_light" in types and types & {"priority_stop", "allway_stop"}
-    assert {s["type"] for r in suite["routes"] for s in r["scenarios"]} >= {"ped_crossing", "lead_brake"}
+    assert {s["type"] for r in suite["routes"] for s in r.get("scenarios", [])} >= {"ped_crossing", "lead_brake"}
+
+
+def test_ci_suite_has_a_signal_route_the_ego_drives_alone():
+    """The gate's red-light check needs the ego first at a red on every seed: one route past the signal, no
+    background vehicles (the suite's pedestrians stay), starting on an approach that is red for the first 45 s."""
+    suite = _suite("ci.yaml")
+    net = _net(suite)
+    alone = [r for r in suite["routes"] if r.get("traffic", {}).get("vehicles") == 0]
+    assert len(alone) == 1
+    info = cs.analyse_route(net, alone[0]["edges"])
+    assert [j.type for j in info.junctions] == ["traffic_light"]
+    approach, exit_edge = (net.getEdge(e) for e in alone[0]["edges"][:2])
+    conn = approach.getConnections(exit_edge)[0]
+    root = ET.parse(NETWORKS / suite["network"]).getroot()
+    logic = next(t for t in root.iter("tlLogic") if t.get("id") == conn.getTLSID())
+    first = next(logic.iter("phase"))
+    assert first.get("state")[conn.getTLLinkIndex()] == "r" and float(first.get("duration")) >= 30
 
 
 def test_suites_load_with_the_harness_loader():
@@ -225,7 +242,8 @@ def test_describe_suite_lists_every_route_as_the_harness_measures_it():
         line = next(ln for ln in text.splitlines() if ln.strip().startswith(spec.id + " "))
         assert f"{resolve_route(suite, spec).length_m:.1f}" in line
         assert all(f"{s.type}@{s.at:g}" in line for s in spec.scenarios)
-        assert row.signals == 1 and row.stops == 1, line  # ci routes: the signal c and one stop sign
+        # ci routes: the signal c and one stop sign; the signal route without background vehicles has no stop sign
+        assert row.signals == 1 and row.stops == (0 if spec.traffic.vehicles == 0 else 1), line
 
 
 def test_plot_suite_writes_a_png(tmp_path):
