@@ -33,6 +33,7 @@ ALL_TYPES = cs.SCENARIO_TYPES
 class FixedRoute:
     """A route written as given (no search, no scenario placement), after the suite's chosen routes."""
 
+    id: str  # route id (fixed, so a route's rows stay its own when the chosen routes change)
     edges: tuple[str, ...]
     vehicles: int | None  # the route's own background vehicle count (route-level ``traffic``), None: the suite's
     note: str  # why it is there, written above it
@@ -108,7 +109,10 @@ SUITES = [
         "ci_town",
         "CI suite on ci_town: short routes past a signal and a stop sign with ped_crossing and lead_brake",
         carla_town="Town01",  # single-lane two-way roads at 13.89 m/s, like town01_like; a result_parser map
-        targets=[400, 440, 480],
+        # two routes through traffic: a third (ci_02, 450 m, w_c -> c_n -> n_nw) shared ci_01's approach and
+        # world, so its DS moved with ci_01's; it was retired in session 19 to make room for ci_03 in
+        # .ci/run's 10 minutes, which also brought the gate's false alarms under its alpha
+        targets=[400, 440],
         tolerance=60,
         density=0,
         pedestrians=20,
@@ -123,7 +127,7 @@ SUITES = [
         # The gate's red-light check (issue 12): on ci_00-02 a background car is queued at c's red ahead of the
         # ego on most seeds, so a red-light runner meets the red first on ~1 seed in 3. With no background
         # vehicles the ego reaches c's stop line alone during the east-west red (0-45 s) on every seed.
-        fixed_routes=(FixedRoute(("w_c", "c_e"), vehicles=0,
+        fixed_routes=(FixedRoute("ci_03", ("w_c", "c_e"), vehicles=0,
                                  note="signal compliance: no background vehicles, the ego alone at c's red"),),
     ),
     SuiteSpec(
@@ -356,8 +360,7 @@ def build_suite(spec: SuiteSpec, done: dict[str, SuiteSpec]) -> None:
         info = cs.analyse_route(net, list(fixed.edges))
         if info.errors or not (lo <= info.length <= hi):
             raise SystemExit(f"{spec.file}: fixed route {fixed.edges}: {info.errors or f'length {info.length:.1f} m'}")
-        spec.routes.append({"id": f"{spec.file.removesuffix('.yaml')}_{len(spec.routes):02d}", "info": info,
-                            "scenarios": [], "edges": info.edges, "fixed": fixed})
+        spec.routes.append({"id": fixed.id, "info": info, "scenarios": [], "edges": info.edges, "fixed": fixed})
 
 
 # ----------------------------------------------------------------------------- YAML
