@@ -13,7 +13,8 @@ FutureX with one controlled change:
 - ``StaleSometimes``: latency jitter. A share ``share`` of the planning calls, drawn per call from a
   generator seeded by (``seed``, the route run's seed, its route id), plans from the observation of ``lag``
   calls ago; the others from the current one. Lag costs on the CI suite are cliffs on the tick grid (100 ms
-  costs nothing, 150 ms costs about 24 DS); the share dials between them.
+  costs nothing, 150 ms about 22 DS); the share was meant to dial between them, but share 0.8 costs 9 DS
+  (results/gate_power/README.md).
 
 A weaker checkpoint is a weights file, not a class: ``python benchmarks/gate_regressions.py interpolate
 --alpha 0.5 --out /tmp/weak.pt`` writes the parameters (1 - alpha) * default + alpha * behaviour-cloning

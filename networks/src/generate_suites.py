@@ -124,7 +124,7 @@ SUITES = [
         max_scenarios=2,
         types=("ped_crossing", "lead_brake"),
         density_note="modest traffic to keep CI fast (fixed 30 vehicles, 20 pedestrians)",
-        # The gate's red-light check (issue 12): on ci_00-02 a background car is queued at c's red ahead of the
+        # The gate's red-light check (issue 12): on the traffic routes a background car is queued at c's red ahead of the
         # ego on most seeds, so a red-light runner meets the red first on ~1 seed in 3. With no background
         # vehicles the ego reaches c's stop line alone during the east-west red (0-45 s) on every seed.
         fixed_routes=(FixedRoute("ci_03", ("w_c", "c_e"), vehicles=0,
