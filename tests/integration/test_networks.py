@@ -114,7 +114,7 @@ def test_training_suites_are_disjoint_from_evaluation():
 def test_ci_suite_covers_signal_stop_and_scenarios():
     suite = _suite("ci.yaml")
     net = _net(suite)
-    assert 3 <= len(suite["routes"]) <= 4
+    assert 2 <= len(suite["routes"]) <= 3
     types = set()
     for r in suite["routes"]:
         info = cs.analyse_route(net, r["edges"])

@@ -2,9 +2,9 @@
 
 from __future__ import annotations
 
+import functools
 import importlib.util
 import sys
-from collections import deque
 from pathlib import Path
 
 import numpy as np
@@ -14,6 +14,7 @@ from harness import Plan, RouteInfo
 PATH = Path(__file__).resolve().parents[2] / "benchmarks" / "gate_regressions.py"
 
 
+@functools.cache
 def _module():
     spec = importlib.util.spec_from_file_location("gate_regressions_under_test", PATH)
     assert spec is not None and spec.loader is not None
@@ -37,12 +38,10 @@ class _Recorder:
         return Plan(waypoints=np.zeros((8, 2), dtype=np.float32))
 
 
-def _policy(share: float, seed: int = 0):
+def _policy(share: float, monkeypatch, seed: int = 0):
     mod = _module()
-    p = mod.StaleSometimes.__new__(mod.StaleSometimes)  # skip FutureX's weights: the wrapper is under test
-    p.inner, p.lag, p.share, p.seed = _Recorder(), 2, share, seed
-    p._past = deque(maxlen=p.lag + 1)
-    return p
+    monkeypatch.setattr(mod, "FutureXPolicy", lambda **_kw: _Recorder())  # the wrapper is under test, not FutureX
+    return mod.StaleSometimes(share=share, lag=2, seed=seed)
 
 
 def _route(seed: int, route_id: str = "ci_00") -> RouteInfo:
@@ -57,13 +56,13 @@ def _drive(p, route: RouteInfo, calls: int = 200) -> list[int]:
     return list(p.inner.seen)
 
 
-def test_share_zero_plans_from_the_current_observation_and_share_one_from_two_calls_ago():
-    assert _drive(_policy(0.0), _route(0)) == list(range(200))
-    assert _drive(_policy(1.0), _route(0)) == [0, 0, 0] + list(range(1, 198))
+def test_share_zero_plans_from_the_current_observation_and_share_one_from_two_calls_ago(monkeypatch):
+    assert _drive(_policy(0.0, monkeypatch=monkeypatch), _route(0)) == list(range(200))
+    assert _drive(_policy(1.0, monkeypatch=monkeypatch), _route(0)) == [0, 0, 0] + list(range(1, 198))
 
 
-def test_stale_calls_are_the_drawn_share_and_repeat_for_the_same_route_run():
-    p = _policy(0.3)
+def test_stale_calls_are_the_drawn_share_and_repeat_for_the_same_route_run(monkeypatch):
+    p = _policy(0.3, monkeypatch=monkeypatch)
     a = _drive(p, _route(5))
     stale = sum(seen != t for t, seen in enumerate(a) if t >= 2)
     assert 0.2 < stale / 198 < 0.4
