@@ -4,6 +4,7 @@ policies/, and the public API where users import it. Static: the modules are par
 from __future__ import annotations
 
 import ast
+from functools import cache
 from pathlib import Path
 
 import pytest
@@ -16,12 +17,14 @@ def _module_name(path: Path) -> str:
     return ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
 
 
+@cache
 def _modules() -> dict[str, Path]:
     files = sorted((ROOT / "harness").rglob("*.py")) + sorted((ROOT / "policies").rglob("*.py"))
     return {_module_name(p): p for p in files}
 
 
-def _imports(path: Path) -> set[str]:
+@cache
+def _imports(path: Path) -> frozenset[str]:
     """Every module named by an import anywhere in the file (module level or inside functions)."""
     out: set[str] = set()
     for node in ast.walk(ast.parse(path.read_text())):
@@ -30,10 +33,11 @@ def _imports(path: Path) -> set[str]:
         elif isinstance(node, ast.ImportFrom) and node.module and node.level == 0:
             out.add(node.module)
             out.update(f"{node.module}.{a.name}" for a in node.names)
-    return out
+    return frozenset(out)
 
 
-def _graph() -> dict[str, set[str]]:
+@cache
+def _graph() -> dict[str, set[str]]:  # parsed once per session: every test reads the same files
     mods = _modules()
     return {m: {d for d in _imports(p) if d in mods and d != m} for m, p in mods.items()}
 
