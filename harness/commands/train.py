@@ -36,6 +36,12 @@ def main(args: argparse.Namespace) -> int:
         if args.resume:
             print(f"{cfg.name}: the world stage is not resumable; it starts again", file=sys.stderr)
         path = train_world(cfg)
+    elif cfg.stage == "instant":  # every module frozen but a new head for mode "instant" (minutes)
+        from policies.futurex.instant_stage import train_instant
+
+        if args.resume:
+            print(f"{cfg.name}: the instant stage is not resumable; it starts again", file=sys.stderr)
+        path = train_instant(cfg)
     else:
         path = train(cfg, resume=bool(args.resume))
     print(f"shipped {path}")

@@ -62,6 +62,8 @@ class FutureXConfig:
     heading_offset_scale: float = 0.1  # [rad] unit of S's heading offset outputs
     world_model: bool = True  # False: the ltf baseline (f and π only: no E_traj, W, S, G)
     detach_plan: bool = True  # feed w.detach() to E_traj / S, so L_lat does not move π (w_ref = w + offsets keeps π's gradient)
+    instant_head: bool = False  # FutureX only: mode "instant" plans with its own head π_I (trained on the frozen f by
+    #                             the instant stage, policies/futurex/instant_stage.py); Thinking and Auto keep π's draft
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "enc_widths", tuple(int(c) for c in self.enc_widths))
@@ -118,7 +120,7 @@ class FutureXConfig:
 class FutureXOutput:
     """What one forward pass returns (tensors keep their graph in training)."""
 
-    w: Tensor  # [B, T, 3] initial trajectory π(z)
+    w: Tensor  # [B, T, 3] initial trajectory π(z); mode "instant" of a model with an instant head: π_I(z)
     waypoints: Tensor  # [B, T, 3] the mode's answer: w (instant), w_ref (thinking), per row (auto)
     refined: Tensor  # bool [B] rows whose waypoints are w_ref
     z0: Tensor  # [B, L, C] scene latent z^(0) = f(x)
@@ -301,6 +303,7 @@ class FutureX(nn.Module):
             self.world = LatentWorldModel(cfg)
             self.summarizer = Summarizer(cfg)
             self.switch = ThinkSwitch(cfg)
+        self.instant_policy: PolicyHead | None = PolicyHead(cfg) if cfg.world_model and cfg.instant_head else None
 
     def encode(self, bev: Tensor, speed: Tensor, target_point: Tensor, command: Tensor) -> Tensor:
         """z = f(x) [B, L, C]; also the latent targets ẑ^(k) of future frames."""
@@ -332,6 +335,12 @@ class FutureX(nn.Module):
         if not self.cfg.world_model and mode != "instant":
             raise ValueError(f"the ltf baseline (world_model=False) only runs mode 'instant', got {mode!r}")
         z = self.encode(bev, speed, target_point, command)  # [B, L, C]
+        if mode == "instant" and self.instant_policy is not None:  # π_I: a plan of its own, not a draft to refine
+            w_i = self.instant_policy(z)  # [B, T, 3]
+            no = torch.zeros(w_i.shape[0], dtype=torch.bool, device=w_i.device)
+            d_i = None if self.switch is None else self.switch(z)  # [B]
+            return FutureXOutput(w=w_i, waypoints=w_i, refined=no, z0=z, d_logit=d_i,
+                                 d=None if d_i is None else torch.sigmoid(d_i))
         w = self.policy(z)  # [B, T, 3]
         b = w.shape[0]
         if self.switch is None:
@@ -365,7 +374,8 @@ def count_parameters(module: nn.Module) -> int:
 def parameter_breakdown(model: FutureX) -> dict[str, int]:
     """Parameters per component (f, π, E_traj, W, S, G) and in total."""
     parts = {"encoder": model.encoder, "policy": model.policy, "traj_encoder": model.traj_encoder,
-             "world": model.world, "summarizer": model.summarizer, "switch": model.switch}
+             "world": model.world, "summarizer": model.summarizer, "switch": model.switch,
+             "instant_policy": model.instant_policy}
     out = {name: count_parameters(m) for name, m in parts.items() if m is not None}
     out["total"] = count_parameters(model)
     return out

@@ -49,6 +49,8 @@ class TrainConfig:
     perception_weights: str = ""  # world stage only: take the frozen f and π from this checkpoint (FutureX or ltf)
     stage: str = "joint"  # "joint": every module together (policies/futurex/train.py) | "world": f and π frozen from init_weights,
     #                       W, E_traj, S, G on the frozen encoder's own latents (policies/futurex/world_stage.py)
+    #                       | "instant": every module of init_weights frozen, a head π_I of its own for mode
+    #                       "instant" trained on the frozen encoder's latents (policies/futurex/instant_stage.py)
     world_augment: bool = False  # world stage: S and G also train on the shifted/rotated copy (augment_share of the
     #                              samples; L_lat on clean rows only) and the shipped epoch is the best on clean and
     #                              augmented validation frames alike (policies/futurex/world_stage.py)
@@ -65,7 +67,7 @@ class TrainConfig:
             raise ValueError("train config fields 'batch_size' and 'epochs' must be >= 1")
         object.__setattr__(self, "pose_weights", tuple(float(x) for x in self.pose_weights))
         choices = {"latent_loss": ("l1", "nmse"), "target_encoder": ("online", "ema"), "latent_plan": ("w", "w_gt"),
-                   "stage": ("joint", "world")}
+                   "stage": ("joint", "world", "instant")}
         for key, allowed in choices.items():
             if getattr(self, key) not in allowed:
                 raise ValueError(f"train config field {key!r} must be one of {allowed}, got {getattr(self, key)!r}")
