@@ -6,8 +6,9 @@ w_ref = w + offsets: it learnt to be the draft that the summarizer refines, not 
 town01_like, 25.1 on town05_like, 10 seeds). Retraining π would change every thinking plan too (S was trained on
 this draft), so this stage leaves π, W, E_traj, S and G as they are (Thinking and Auto plan to the bit as before)
 and trains a second policy head on the frozen encoder, on L_traj of its own plan alone (β = 0: nothing refines it).
-A deviation from the paper, where Instant is π's plan: here Instant is π_I's, Thinking refines π's draft and
-Auto's calls that do not think keep the draft, as before.
+A deviation from the paper, where Instant is π's plan: here Instant is π_I's and Thinking refines π's draft. Auto's
+calls that do not think keep the draft, as before, or, with ``FutureXPolicy(auto_instant=True)``
+(``--policy-arg auto_instant=true``), plan with π_I as Instant does.
 
 What it does, from ``init_weights`` (a FutureX checkpoint, with or without an instant head):
 

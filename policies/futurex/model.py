@@ -329,9 +329,13 @@ class FutureX(nn.Module):
         return w + self.summarizer([z, *imagined], plan), imagined
 
     def forward(self, bev: Tensor, speed: Tensor, target_point: Tensor, command: Tensor,
-                mode: str = "thinking") -> FutureXOutput:
+                mode: str = "thinking", auto_instant: bool = False) -> FutureXOutput:
+        """``auto_instant`` (a model with an instant head, mode "auto"): the calls that do not think plan with π_I,
+        as mode "instant" would, instead of π's draft; the calls that think still refine the draft."""
         if mode not in MODES:
             raise ValueError(f"FutureX mode must be one of {MODES}, got {mode!r}")
+        if auto_instant and self.instant_policy is None:
+            raise ValueError("auto_instant needs a model with an instant head (FutureXConfig.instant_head)")
         if not self.cfg.world_model and mode != "instant":
             raise ValueError(f"the ltf baseline (world_model=False) only runs mode 'instant', got {mode!r}")
         z = self.encode(bev, speed, target_point, command)  # [B, L, C]
@@ -363,6 +367,12 @@ class FutureX(nn.Module):
                     w_ref = w.index_put((mask,), w_sub)  # [B, T, 3]
                 out.w_ref = out.waypoints = w_ref
                 out.refined = mask
+            if auto_instant and not bool(mask.all()):
+                assert self.instant_policy is not None
+                w_i = self.instant_policy(z)  # [B, T, 3]
+                keep = mask[:, None, None]  # [B, 1, 1]
+                out.w = torch.where(keep, w, w_i)  # the draft where it is refined, else π_I's plan
+                out.waypoints = torch.where(keep, out.waypoints, w_i)
         return out
 
 

@@ -215,14 +215,15 @@ class _TorchPolicy:
         if self.stuck is not None:
             self.stuck.reset()
 
-    def _forward(self, obs: Observation, mode: str) -> Any:
+    def _forward(self, obs: Observation, mode: str, auto_instant: bool = False) -> Any:
         check_observation(obs, self.bev_spec, str(manifest_path(self.weights)))
         bev = channels_last_bev(obs.bev)  # uint8 [1, C, H, W]
         speed = torch.tensor([float(obs.speed)], dtype=torch.float32)  # [1]
         tp = torch.tensor(np.asarray(obs.target_point, dtype=np.float32).reshape(1, 2))  # [1, 2]
         cmd = torch.tensor([int(obs.command)], dtype=torch.long)  # [1]
         with torch.inference_mode():
-            return self.model(bev, speed, tp, cmd, mode)
+            return self.model(bev, speed, tp, cmd, mode, auto_instant) if auto_instant else self.model(
+                bev, speed, tp, cmd, mode)
 
 
 def channels_last_bev(bev: np.ndarray) -> torch.Tensor:
@@ -237,6 +238,9 @@ def channels_last_bev(bev: np.ndarray) -> torch.Tensor:
 class FutureXPolicy(_TorchPolicy):
     """FutureX planner: ``mode`` instant | thinking | auto (refine only where d > 0.5).
 
+    With a checkpoint that has an instant head (``policies/futurex/instant_stage.py``) mode instant plans with π_I;
+    ``auto_instant`` makes Auto's calls that do not think plan with π_I too (default: π's draft, as without the head).
+
     Every plan carries ``diagnostics``: the route's imagination error so far (policies/futurex/imagination.py).
     A call that thinks registers its rollout (conditioned on w; the ego drives w_ref); every call's z⁰ is the
     target of the rollouts made k segments before it. A creep plan (stuck detector) registers no rollout: the
@@ -244,7 +248,7 @@ class FutureXPolicy(_TorchPolicy):
     """
 
     def __init__(self, mode: str = "auto", weights: str | None = None, k: int = 2, threads: int = 1,
-                 creep: bool = True) -> None:
+                 creep: bool = True, auto_instant: bool = False) -> None:
         if mode not in MODES:
             raise ValueError(f"FutureXPolicy mode must be one of {MODES}, got {mode!r}")
         k = int(k)
@@ -256,8 +260,16 @@ class FutureXPolicy(_TorchPolicy):
             raise CheckpointError(f"{where}: manifest field 'kind' is 'ltf' (no world model); use the ltf policy")
         if self.cfg.segments != k:
             raise CheckpointError(f"{where}: manifest field 'K' is {self.cfg.segments}, but k={k} was asked")
+        if isinstance(auto_instant, str):  # --policy-arg auto_instant=true
+            if auto_instant.lower() not in ("true", "false", "1", "0"):
+                raise ValueError(f"FutureXPolicy auto_instant must be true or false, got {auto_instant!r}")
+            auto_instant = auto_instant.lower() in ("true", "1")
+        if auto_instant and not self.cfg.instant_head:
+            raise CheckpointError(f"{where}: auto_instant needs a checkpoint with an instant head "
+                                  "(manifest field 'model.instant_head'); train one with 'stage: instant'")
         self.mode = mode
         self.k = k
+        self.auto_instant = bool(auto_instant) and mode == "auto"  # Auto's calls that do not think plan with π_I
         self.imagination = ImaginationTracker(self.cfg.segments, self.cfg.seg_len * PLAN_DT_S)
 
     def reset(self, route: RouteInfo) -> None:
@@ -265,7 +277,7 @@ class FutureXPolicy(_TorchPolicy):
         self.imagination.reset()
 
     def plan(self, obs: Observation) -> Plan:
-        out = self._forward(obs, self.mode)
+        out = self._forward(obs, self.mode, self.auto_instant)
         refined = bool(out.refined[0])
         z0 = out.z0[0].numpy()  # float32 [L, C]
         self.imagination.observe(obs.t, z0)  # the target of earlier rollouts

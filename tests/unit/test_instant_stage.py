@@ -122,3 +122,36 @@ def test_an_instant_step_moves_pi_i_alone_and_validation_scores_both_copies(tmp_
     assert all(torch.equal(state[k], v) for k, v in frozen.items()), "every other module stays frozen"
     assert any(not torch.equal(model.instant_policy.state_dict()[k], v) for k, v in head_before.items())
     assert validate(model.instant_policy, lat, rows, 5)["val_l1_instant_mix"] < val0["val_l1_instant_mix"]
+
+
+def test_auto_instant_plans_with_pi_i_where_auto_does_not_think_and_refines_the_draft_where_it_does(
+        tmp_path: Path) -> None:
+    model, _, _ = instant_model(TrainConfig(name="t", stage="instant", init_weights=str(_saved(tmp_path))))
+    assert model.instant_policy is not None and model.switch is not None
+    model.eval()
+    torch.nn.init.normal_(model.instant_policy.queries)
+    x = _inputs(16, 4)
+    with torch.inference_mode():
+        z = model.encode(*x)
+        model.switch.mlp[-1].bias -= float(model.switch(z).median())  # logit 0 at the median row: about half think
+        mask = torch.sigmoid(model.switch(z)) > 0.5  # [B] the calls that think
+        assert 0 < int(mask.sum()) < len(mask), mask
+        plain, mixed = model(*x, mode="auto"), model(*x, mode="auto", auto_instant=True)
+        w_i = model.instant_policy(z)
+    assert torch.equal(mixed.refined, plain.refined) and torch.equal(mixed.refined, mask)
+    assert torch.equal(mixed.waypoints[mask], plain.waypoints[mask]), "a call that thinks refines π's draft as before"
+    assert torch.equal(mixed.w[mask], plain.w[mask])
+    assert torch.equal(mixed.waypoints[~mask], w_i[~mask]) and torch.equal(mixed.w[~mask], w_i[~mask])
+    assert not torch.equal(plain.waypoints[~mask], w_i[~mask])
+
+
+def test_auto_instant_needs_an_instant_head(tmp_path: Path) -> None:
+    from policies.futurex.policy import CheckpointError, FutureXPolicy
+
+    model, _, _ = load_checkpoint(_saved(tmp_path))
+    with pytest.raises(ValueError, match="instant head"):
+        model(*_inputs(1, 5), mode="auto", auto_instant=True)
+    with pytest.raises(CheckpointError, match="instant head"):
+        FutureXPolicy(mode="auto", weights=str(tmp_path / "fx.pt"), auto_instant=True)
+    with pytest.raises(ValueError, match="true or false"):
+        FutureXPolicy(mode="auto", weights=str(tmp_path / "fx.pt"), auto_instant="maybe")
