@@ -36,15 +36,14 @@ from typing import Any
 import numpy as np
 import torch
 
-from policies.futurex.curves import plot_curves, write_loss_rows
 from policies.futurex.data import DatasetArrays, FrameInputs
 from policies.futurex.dataset import cache_files, load_augmented_rows, load_caches
 from policies.futurex.losses import pose_weight_tensor, traj_l1
 from policies.futurex.model import FutureX, FutureXConfig, PolicyHead
-from policies.futurex.policy import load_checkpoint, save_checkpoint
+from policies.futurex.policy import load_checkpoint
 from policies.futurex.train import epoch_samples, extra_root_mask, ship_best, train_val_frames
 from policies.futurex.train_config import TrainConfig
-from policies.futurex.world_stage import encode_inputs
+from policies.futurex.world_stage import encode_inputs, record_epoch
 
 
 @dataclasses.dataclass
@@ -161,9 +160,7 @@ def train_instant(cfg: TrainConfig, quiet: bool = False) -> Path:
     weights = pose_weight_tensor(cfg.pose_weights, model_cfg.horizon)  # [T] or None
     val_rows = lat.rows(val_idx)
     opt = torch.optim.Adam(params, lr=cfg.lr, weight_decay=cfg.weight_decay)
-    out_dir = Path(cfg.out_dir)
-    out_dir.mkdir(parents=True, exist_ok=True)
-    csv_path, png_path = out_dir / f"{cfg.name}_losses.csv", out_dir / f"{cfg.name}_curves.png"
+    Path(cfg.out_dir).mkdir(parents=True, exist_ok=True)
     head.train()
     rows: list[dict[str, float]] = [{"epoch": 0, "minutes": 0.0, "samples": 0} |
                                     validate(head, lat, val_rows, cfg.batch_size)]
@@ -188,16 +185,7 @@ def train_instant(cfg: TrainConfig, quiet: bool = False) -> Path:
         row = {"epoch": epoch, "minutes": round(minutes, 2), "samples": steps * cfg.batch_size,
                "traj": total / max(steps, 1)} | validate(head, lat, val_rows, cfg.batch_size)
         rows.append(row)
-        write_loss_rows(csv_path, rows)
-        plot_curves(csv_path, png_path)
-        manifest = {
-            "training_data": {"root": cfg.data_root, "extra_roots": list(cfg.extra_data_roots),
-                              "init_weights": cfg.init_weights, "train_samples": int(len(train_idx)),
-                              "val_samples": int(len(val_idx))},
-            "epochs": epoch, "train_config": dataclasses.asdict(cfg), "started_from": init_manifest}
-        save_checkpoint(out_dir / f"{cfg.name}_epoch{epoch}.pt", model, model_cfg, manifest)
-        print(f"epoch {epoch}: " + ", ".join(f"{k}={v:.4g}" for k, v in row.items() if isinstance(v, float)),
-              file=sys.stderr)
+        record_epoch(cfg, rows, model, model_cfg, (len(train_idx), len(val_idx)), init_manifest)
         if minutes > cfg.max_minutes:
             break
     return ship_best(cfg, rows[1:], "val_l1_instant_mix")

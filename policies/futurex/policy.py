@@ -40,7 +40,9 @@ RESERVED_KEYS = ("format", "kind", "model", "T", "K", "parameters")  # set by sa
 # The checkpoint each policy loads without a ``weights`` argument (stems in WEIGHTS_DIR). K = 2 and
 # ltf: behaviour cloning (futurex_k2 / ltf) then two DAgger rounds (configs/*_dagger2.yaml), the
 # best in closed loop (README, "The paper's Table 3"); K = 4 only has its behaviour-cloning weights.
-DEFAULT_WEIGHTS = {"futurex_k2": "futurex_k2_dagger2", "futurex_k4": "futurex_k4", "ltf": "ltf_dagger2"}
+# FutureX K = 2 is futurex_k2_dagger2 with an instant head (configs/futurex_k2_dagger2_instant.yaml): every module
+# of futurex_k2_dagger2 to the bit, so Thinking and Auto plan as it does, and mode instant plans with π_I.
+DEFAULT_WEIGHTS = {"futurex_k2": "futurex_k2_dagger2_instant", "futurex_k4": "futurex_k4", "ltf": "ltf_dagger2"}
 
 
 def default_weights(policy: str, k: int = 2) -> Path:

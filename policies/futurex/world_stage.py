@@ -266,6 +266,26 @@ def world_stage_model(cfg: TrainConfig) -> tuple[FutureX, FutureXConfig, dict[st
     return model, model_cfg, manifest
 
 
+def record_epoch(cfg: TrainConfig, rows: list[dict[str, float]], model: FutureX, model_cfg: FutureXConfig,
+                 samples: tuple[int, int], init_manifest: dict[str, Any]) -> None:
+    """After an epoch of a frozen-encoder stage (this one, the instant stage): the loss rows (``rows[-1]`` the epoch's)
+    to ``<out_dir>/<name>_losses.csv`` and its curves, the epoch's checkpoint with its manifest (``samples``: the
+    (train, validation) sample counts), and a line on stderr."""
+    out_dir = Path(cfg.out_dir)
+    row = rows[-1]
+    epoch = int(row["epoch"])
+    write_loss_rows(out_dir / f"{cfg.name}_losses.csv", rows)
+    plot_curves(out_dir / f"{cfg.name}_losses.csv", out_dir / f"{cfg.name}_curves.png")
+    manifest = {
+        "training_data": {"root": cfg.data_root, "extra_roots": list(cfg.extra_data_roots),
+                          "init_weights": cfg.init_weights, "train_samples": int(samples[0]),
+                          "val_samples": int(samples[1])},
+        "epochs": epoch, "train_config": dataclasses.asdict(cfg), "started_from": init_manifest}
+    save_checkpoint(out_dir / f"{cfg.name}_epoch{epoch}.pt", model, model_cfg, manifest)
+    print(f"epoch {epoch}: " + ", ".join(f"{k}={v:.4g}" for k, v in row.items() if isinstance(v, float)),
+          file=sys.stderr)
+
+
 def train_world(cfg: TrainConfig, quiet: bool = False) -> Path:
     """Run the world stage of ``cfg`` (``stage: world``); returns the shipped checkpoint."""
     if cfg.kind != "futurex":
@@ -302,9 +322,7 @@ def train_world(cfg: TrainConfig, quiet: bool = False) -> Path:
     model.train()
     objective = WorldObjective(cfg, model, target_variances(lat, train_idx, model_cfg.seg_len, model_cfg.segments))
     opt = torch.optim.Adam(params, lr=cfg.lr, weight_decay=cfg.weight_decay)
-    out_dir = Path(cfg.out_dir)
-    out_dir.mkdir(parents=True, exist_ok=True)
-    csv_path, png_path = out_dir / f"{cfg.name}_losses.csv", out_dir / f"{cfg.name}_curves.png"
+    Path(cfg.out_dir).mkdir(parents=True, exist_ok=True)
     rows: list[dict[str, float]] = [{"epoch": 0, "minutes": 0.0, "samples": 0} | objective.validate(lat, val_idx)]
     print("epoch 0 (init): " + ", ".join(f"{k}={v:.4g}" for k, v in rows[0].items() if isinstance(v, float)),
           file=sys.stderr)
@@ -328,17 +346,7 @@ def train_world(cfg: TrainConfig, quiet: bool = False) -> Path:
         row = {"epoch": epoch, "minutes": round(minutes, 2), "samples": steps * cfg.batch_size}
         row |= {k: v / max(steps, 1) for k, v in sums.items()} | objective.validate(lat, val_idx)
         rows.append(row)
-        write_loss_rows(csv_path, rows)
-        plot_curves(csv_path, png_path)
-        manifest = {
-            "training_data": {"root": cfg.data_root, "extra_roots": list(cfg.extra_data_roots),
-                              "init_weights": cfg.init_weights, "train_samples": int(len(train_idx)),
-                              "val_samples": int(len(val_idx))},
-            "epochs": epoch, "train_config": dataclasses.asdict(cfg),
-            "started_from": init_manifest}
-        save_checkpoint(out_dir / f"{cfg.name}_epoch{epoch}.pt", model, model_cfg, manifest)
-        print(f"epoch {epoch}: " + ", ".join(f"{k}={v:.4g}" for k, v in row.items() if isinstance(v, float)),
-              file=sys.stderr)
+        record_epoch(cfg, rows, model, model_cfg, (len(train_idx), len(val_idx)), init_manifest)
         if minutes > cfg.max_minutes:
             break
     return ship_best(cfg, rows[1:], "val_l1_wref_mix" if cfg.world_augment else None)

@@ -372,9 +372,15 @@ def test_default_weights_are_bundled_and_fit_their_policy(policy: str, k: int, k
 
 
 def test_default_weights_of_k2_and_ltf_are_the_dagger_fine_tunes() -> None:
-    """The defaults are the closed-loop best (README): two DAgger rounds on top of behaviour cloning."""
-    assert default_weights("futurex", 2).stem == "futurex_k2_dagger2"
+    """The defaults are the closed-loop best (README): two DAgger rounds on top of behaviour cloning; FutureX's
+    with an instant head and every other parameter futurex_k2_dagger2's, so its Thinking and Auto are that model's."""
+    assert default_weights("futurex", 2).stem == "futurex_k2_dagger2_instant"
     assert default_weights("ltf").stem == "ltf_dagger2"
+    shipped, cfg, _ = load_checkpoint(default_weights("futurex", 2))
+    base, _, _ = load_checkpoint(default_weights("futurex", 2).with_name("futurex_k2_dagger2.pt"))
+    assert cfg.instant_head
+    own = shipped.state_dict()
+    assert all(torch.equal(own[k], v) for k, v in base.state_dict().items())
     with pytest.raises(ValueError, match="k=3"):
         default_weights("futurex", 3)
 

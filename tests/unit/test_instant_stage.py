@@ -155,3 +155,19 @@ def test_auto_instant_needs_an_instant_head(tmp_path: Path) -> None:
         FutureXPolicy(mode="auto", weights=str(tmp_path / "fx.pt"), auto_instant=True)
     with pytest.raises(ValueError, match="true or false"):
         FutureXPolicy(mode="auto", weights=str(tmp_path / "fx.pt"), auto_instant="maybe")
+
+
+def test_an_epoch_is_recorded_as_losses_curves_and_a_checkpoint_with_its_manifest(tmp_path: Path) -> None:
+    from policies.futurex.world_stage import record_epoch
+
+    cfg = TrainConfig(name="t", stage="instant", init_weights=str(_saved(tmp_path)), out_dir=str(tmp_path / "out"))
+    model, model_cfg, _ = instant_model(cfg)
+    (tmp_path / "out").mkdir()
+    rows = [{"epoch": 0, "minutes": 0.0, "samples": 0, "val_l1_instant_mix": 0.9},
+            {"epoch": 1, "minutes": 0.1, "samples": 64, "val_l1_instant_mix": 0.8}]
+    record_epoch(cfg, rows, model, model_cfg, (100, 7), {"from": "test"})
+    assert (tmp_path / "out" / "t_losses.csv").read_text().count("\n") == 3
+    assert (tmp_path / "out" / "t_curves.png").stat().st_size > 0
+    loaded, loaded_cfg, manifest = load_checkpoint(tmp_path / "out" / "t_epoch1.pt")
+    assert loaded_cfg.instant_head and manifest["epochs"] == 1 and manifest["started_from"] == {"from": "test"}
+    assert manifest["training_data"]["train_samples"] == 100 and manifest["training_data"]["val_samples"] == 7
