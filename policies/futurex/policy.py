@@ -224,8 +224,7 @@ class _TorchPolicy:
         tp = torch.tensor(np.asarray(obs.target_point, dtype=np.float32).reshape(1, 2))  # [1, 2]
         cmd = torch.tensor([int(obs.command)], dtype=torch.long)  # [1]
         with torch.inference_mode():
-            return self.model(bev, speed, tp, cmd, mode, auto_instant) if auto_instant else self.model(
-                bev, speed, tp, cmd, mode)
+            return self.model(bev, speed, tp, cmd, mode, auto_instant)
 
 
 def channels_last_bev(bev: np.ndarray) -> torch.Tensor:
