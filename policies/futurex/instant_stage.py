@@ -84,13 +84,11 @@ def instant_model(cfg: TrainConfig) -> tuple[FutureX, FutureXConfig, dict[str, A
     model, model_cfg, manifest = load_checkpoint(cfg.init_weights)
     if not model_cfg.world_model:
         raise ValueError(f"{where}: init_weights {cfg.init_weights} is an ltf checkpoint; its plan is already instant")
-    if not model_cfg.instant_head:
+    if not model_cfg.instant_head:  # every parameter loaded strictly: π's copied under instant_policy.*
         model_cfg = dataclasses.replace(model_cfg, instant_head=True)
-        state = model.state_dict()
+        state = model.state_dict() | {f"instant_policy.{k}": v for k, v in model.policy.state_dict().items()}
         model = FutureX(model_cfg)
-        model.load_state_dict(state, strict=False)
-        assert model.instant_policy is not None
-        model.instant_policy.load_state_dict(model.policy.state_dict())
+        model.load_state_dict(state)
     return model, model_cfg, manifest
 
 
