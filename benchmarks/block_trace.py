@@ -19,7 +19,7 @@ import math
 import numpy as np
 
 from harness.commands.args import policy_arg
-from harness.geometry import world_to_ego
+from harness.geometry import world_to_ego, wrap_angle
 from harness.records import Snapshot
 from harness.run.jobs import RouteJob, execute_job
 from harness.suite import resolve_suite_path
@@ -38,7 +38,7 @@ def nearby(snap: Snapshot, ahead_m: float, side_m: float) -> list[str]:
         rel = world_to_ego(boxes.xy, e.x, e.y, e.yaw)  # [N, 2] ego frame [m]
         near = (rel[:, 0] > -BEHIND_M) & (rel[:, 0] < ahead_m) & (np.abs(rel[:, 1]) < side_m)
         for i in np.flatnonzero(near):
-            dyaw = math.degrees(math.atan2(math.sin(boxes.yaw[i] - e.yaw), math.cos(boxes.yaw[i] - e.yaw)))
+            dyaw = math.degrees(wrap_angle(float(boxes.yaw[i]) - e.yaw))
             lines.append(f"    {name:<11} {boxes.ids[i]:<14} x {rel[i, 0]:6.2f}  y {rel[i, 1]:6.2f}  "
                          f"dyaw {dyaw:6.1f}  v {boxes.speed[i]:.2f}")
     return lines

@@ -22,7 +22,7 @@ from pathlib import Path
 import numpy as np
 
 from harness.commands.args import policy_arg
-from harness.geometry import world_to_ego
+from harness.geometry import world_to_ego, wrap_angle
 from harness.records import Snapshot
 from harness.run.jobs import RouteJob, execute_job
 from harness.suite import load_suite, resolve_suite_path
@@ -43,7 +43,7 @@ def classify(snap: Snapshot, actor_id: str, boxes_name: str) -> dict[str, object
     where = "side"
     if abs(rel[1]) < LANE_HALF_M:
         where = "front" if rel[0] > half else "rear" if rel[0] < -half else "side"
-    dyaw = math.degrees(math.atan2(math.sin(boxes.yaw[i] - e.yaw), math.cos(boxes.yaw[i] - e.yaw)))
+    dyaw = math.degrees(wrap_angle(float(boxes.yaw[i]) - e.yaw))
     return {"where": where, "x_m": round(float(rel[0]), 2), "y_m": round(float(rel[1]), 2),
             "rel_yaw_deg": round(dyaw, 1), "ego_speed": round(float(e.speed), 2),
             "other_speed": round(float(boxes.speed[i]), 2)}

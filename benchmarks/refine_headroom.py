@@ -164,9 +164,9 @@ def main() -> None:
     val_rows = np.searchsorted(frames, val_idx)
     val_episode = episode[val_idx]
     weights = pose_weight_tensor(cfg.pose_weights, model_cfg.horizon)  # [T] or None
-    base = traj_l1(mem.w_i[torch.from_numpy(val_rows)], mem.w_gt[torch.from_numpy(val_rows)]).double().numpy()
-    thinking = traj_l1(mem.w_thinking[torch.from_numpy(val_rows)], mem.w_gt[torch.from_numpy(val_rows)]).double().numpy()
-    draft = traj_l1(mem.w[torch.from_numpy(val_rows)], mem.w_gt[torch.from_numpy(val_rows)]).double().numpy()
+    vr = torch.from_numpy(val_rows)
+    base, thinking, draft = (traj_l1(plan[vr], mem.w_gt[vr]).double().numpy()  # float64 [V] each
+                             for plan in (mem.w_i, mem.w_thinking, mem.w))
     boot_rng = np.random.default_rng(args.seed)
     rows: list[dict[str, object]] = []
 

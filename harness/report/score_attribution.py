@@ -22,7 +22,7 @@ from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
 
 from harness.metrics.scoring import COMBINE_PRODUCT, get_profile
-from harness.report.rows import InfractionRow, RouteRow
+from harness.report.rows import InfractionRow, RouteRow, group_infractions
 
 COLLISION_KINDS = ("collisions_pedestrian", "collisions_vehicle", "collisions_layout")
 SCRIPTED_PREFIX = "scn_"  # harness.sumo.scenarios names its actors scn_<scenario kind>_<n>
@@ -95,9 +95,7 @@ def attribute_run(row: RouteRow, events: Sequence[InfractionRow]) -> RunAttribut
 
 def attribute_runs(rows: Iterable[RouteRow], events: Iterable[InfractionRow]) -> list[RunAttribution]:
     """Every run of ``rows``, each with its own events."""
-    by_run: dict[tuple[str, int], list[InfractionRow]] = {}
-    for e in events:
-        by_run.setdefault((e.route_id, e.seed), []).append(e)
+    by_run = group_infractions(events)
     return [attribute_run(r, by_run.get((r.route_id, r.seed), [])) for r in rows]
 
 
